@@ -1,0 +1,2 @@
+"""Expressions transcribed from the literature, exactly as printed, for checking the
+derivations against. Nothing here builds a kernel."""

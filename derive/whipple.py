@@ -1,0 +1,155 @@
+"""The Carvallo-Whipple bicycle: nonlinear constrained equations of motion by Kane's method.
+
+References
+----------
+- J. P. Meijaard, J. M. Papadopoulos, A. Ruina, A. L. Schwab (2007), "Linearized dynamics
+  equations for the balance and steer of a bicycle: a benchmark and review", Proc. R. Soc. A
+  463:1955-1982 -- the model (Sec. 2) and its 26 parameters (Table 1).
+- J. K. Moore (2012), "Human control of a bicycle", PhD thesis, UC Davis, Sec. 2.3 -- the
+  coordinates q1..q8, generalized speeds u_i = dq_i/dt and frames N, A, B, C, D, E, F used here.
+
+Model
+-----
+Four rigid bodies -- rear wheel R, rear frame with rider B, front frame H (fork and
+handlebar), front wheel F -- joined by revolute joints (rear hub, steer axis, front hub); knife
+edge wheels roll without slip on flat ground; no friction; gravity only, plus optional roll,
+rear-wheel and steer torques.
+
+Frames (Moore 2012): N inertial (z down); A yaw q3 about N.z; B roll q4 about A.x; C rear frame,
+pitch q5 about B.y; D rear wheel, q6 about C.y; E front frame, steer q7 about C.z (the steer
+axis, pointing down); F front wheel, q8 about E.y. Upright, C.z is the steer axis, so q5 = lam.
+The rear and front frames carry benchmark-aligned frames C0 and E0 (C, E turned back by -lam
+about y), which coincide with the benchmark's global axes when the bicycle is upright and
+straight, so the benchmark's mass-centre coordinates and inertia components are used as printed,
+with no conversion: the derivation is in the 26 benchmark parameters themselves.
+
+Outputs (see :class:`WhippleModel`): Kane's equations for all eight speeds taken as independent,
+``mass_matrix * u' = forcing`` (the generalized active and inertia forces of the unconstrained
+system), the five velocity constraints ``A(q) u = 0`` (rear contact: 2, front contact: 3, the
+third being the time derivative of the holonomic constraint) and the holonomic constraint
+``h(q) = 0`` (front contact on the ground). The constrained equations are
+``T(q)^T (mass_matrix u' - forcing) = 0`` with ``T`` a basis of the null space of ``A``; the
+constraint solves are left numeric (derive.linearize does them at the operating point only).
+"""
+
+import dataclasses
+
+import sympy as sp
+import sympy.physics.mechanics as me
+
+from . import parameters as par
+
+#: Indices (0-based) of the independent generalized speeds u4 (roll rate), u6 (rear wheel
+#: rate), u7 (steer rate), and of the dependent ones u1, u2, u3, u5, u8.
+INDEPENDENT = (3, 5, 6)
+DEPENDENT = (0, 1, 2, 4, 7)
+
+
+@dataclasses.dataclass
+class WhippleModel:
+    """The nonlinear Whipple model as SymPy objects (see the module docstring)."""
+
+    q: tuple            # q1..q8, functions of time
+    u: tuple            # u1..u8, functions of time
+    torques: tuple      # (T4 roll, T6 rear wheel, T7 steer) symbols
+    mass_matrix: sp.Matrix   # 8 x 8
+    forcing: sp.Matrix       # 8 x 1, in q, u, parameters and torques
+    constraint_matrix: sp.Matrix  # 5 x 8, A(q)
+    holonomic: sp.Expr       # h(q4, q5, q7): height of the front contact above... (0 on ground)
+    frames: dict
+    points: dict
+    bodies: tuple
+
+    def kinetic_energy(self):
+        """Kinetic energy of the four bodies, in q and u."""
+        N = self.frames["N"]
+        return sum(b.kinetic_energy(N) for b in self.bodies)
+
+    def potential_energy(self):
+        """Gravitational potential energy (z down, so V = -sum m g z)."""
+        N = self.frames["N"]
+        O = self.points["dn"]
+        g = par.BY_NAME["g"]
+        return -sum(b.mass * g * b.masscenter.pos_from(O).dot(N.z) for b in self.bodies)
+
+
+def derive():
+    """Derive the Whipple model by Kane's method; returns a :class:`WhippleModel`."""
+    P = par.BY_NAME
+    w, c, lam, g = P["w"], P["c"], P["lam"], P["g"]
+    rR, rF = P["rR"], P["rF"]
+
+    q = tuple(me.dynamicsymbols("q1:9"))
+    u = tuple(me.dynamicsymbols("u1:9"))
+    q1, q2, q3, q4, q5, q6, q7, q8 = q
+    u1, u2 = u[0], u[1]
+    T4, T6, T7 = sp.symbols("T4 T6 T7", real=True)
+
+    N = me.ReferenceFrame("N")
+    A = N.orientnew("A", "Axis", (q3, N.z))     # yaw
+    B = A.orientnew("B", "Axis", (q4, A.x))     # roll
+    C = B.orientnew("C", "Axis", (q5, B.y))     # rear frame, pitch
+    D = C.orientnew("D", "Axis", (q6, C.y))     # rear wheel
+    E = C.orientnew("E", "Axis", (q7, C.z))     # front frame, steer about the steer axis
+    F = E.orientnew("F", "Axis", (q8, E.y))     # front wheel
+    C0 = C.orientnew("C0", "Axis", (-lam, C.y))  # benchmark axes fixed in the rear frame
+    E0 = E.orientnew("E0", "Axis", (-lam, E.y))  # benchmark axes fixed in the front frame
+
+    kdd = {qi.diff(): ui for qi, ui in zip(q, u)}
+    for frame in (A, B, C, D, E, F, C0, E0):
+        frame.set_ang_vel(N, frame.ang_vel_in(N).xreplace(kdd))
+
+    O = me.Point("O")
+    O.set_vel(N, 0)
+    dn = O.locatenew("dn", q1 * N.x + q2 * N.y)           # rear contact point
+    dn.set_vel(N, u1 * N.x + u2 * N.y)
+    do = dn.locatenew("do", -rR * B.z)                      # rear wheel centre
+    do.v2pt_theory(dn, N, B)
+    bo = do.locatenew("bo", P["xB"] * C0.x + (P["zB"] + rR) * C0.z)  # rear frame mass centre
+    bo.v2pt_theory(do, N, C)
+    # The steer axis meets the ground, upright, a trail c ahead of the front contact point.
+    so = do.locatenew("so", (w + c) * C0.x + rR * C0.z)
+    so.v2pt_theory(do, N, C)
+    fo = so.locatenew("fo", -c * E0.x - rF * E0.z)          # front wheel centre
+    fo.v2pt_theory(so, N, E)
+    ho = so.locatenew("ho", (P["xH"] - w - c) * E0.x + P["zH"] * E0.z)  # front frame mass centre
+    ho.v2pt_theory(so, N, E)
+    # Front contact: from the wheel centre, rF along the wheel-plane direction nearest to down.
+    down_in_wheel_plane = E.y.cross(A.z.cross(E.y))
+    fn = fo.locatenew("fn", rF * down_in_wheel_plane.normalize())
+
+    rear_wheel = me.RigidBody("R", do, D, P["mR"], (me.inertia(C, P["IRxx"], P["IRyy"], P["IRxx"]), do))
+    rear_frame = me.RigidBody("B", bo, C, P["mB"],
+                              (me.inertia(C0, P["IBxx"], P["IByy"], P["IBzz"], 0, 0, P["IBxz"]), bo))
+    front_frame = me.RigidBody("H", ho, E, P["mH"],
+                               (me.inertia(E0, P["IHxx"], P["IHyy"], P["IHzz"], 0, 0, P["IHxz"]), ho))
+    front_wheel = me.RigidBody("F", fo, F, P["mF"], (me.inertia(E, P["IFxx"], P["IFyy"], P["IFxx"]), fo))
+    bodies = (rear_wheel, rear_frame, front_frame, front_wheel)
+
+    loads = [(b.masscenter, b.mass * g * N.z) for b in bodies]
+    loads += [
+        (C, T4 * A.x),                       # roll torque on the rear frame
+        (D, T6 * C.y), (C, -T6 * C.y),       # rear wheel torque, reacted by the rear frame
+        (E, T7 * C.z), (C, -T7 * C.z),       # steer torque, reacted by the rear frame
+    ]
+
+    kane = me.KanesMethod(N, q_ind=list(q), u_ind=list(u),
+                          kd_eqs=[qi.diff() - ui for qi, ui in zip(q, u)])
+    kane.kanes_equations(list(bodies), loads)
+
+    # Velocity of the wheels' material points at the contacts must vanish.
+    v_rear = do.vel(N) + D.ang_vel_in(N).cross(dn.pos_from(do))
+    v_front = fo.vel(N) + F.ang_vel_in(N).cross(fn.pos_from(fo))
+    constraints = sp.Matrix([v_rear.dot(A.x), v_rear.dot(A.y),
+                             v_front.dot(A.x), v_front.dot(A.y), v_front.dot(A.z)])
+    constraint_matrix = constraints.jacobian(u)
+    holonomic = fn.pos_from(dn).dot(A.z)
+
+    return WhippleModel(
+        q=q, u=u, torques=(T4, T6, T7),
+        mass_matrix=kane.mass_matrix, forcing=kane.forcing,
+        constraint_matrix=constraint_matrix, holonomic=holonomic,
+        frames=dict(N=N, A=A, B=B, C=C, D=D, E=E, F=F, C0=C0, E0=E0),
+        points=dict(dn=dn, do=do, bo=bo, so=so, fo=fo, ho=ho, fn=fn),
+        bodies=bodies,
+    )
