@@ -1,0 +1,1 @@
+"""Data shipped with bikegen: measured bicycles (see bicycles/SOURCE.md)."""

@@ -1,0 +1,278 @@
+"""Batch logic of the linearized-bicycle kernels, shared by the generated modules.
+
+A generated module (``generated/whipple.py``) supplies the numpy kernels printed from the
+derivation and the names of its C entry points; :class:`LinearModel` adds validation,
+broadcasting of designs against speeds, the per-design coefficient cache, and the choice
+between the compiled (C) and numpy backends. Equation references are to Meijaard et al.
+(2007) for the model and to Pozza (2009), ch. 3 and App. B, for the polynomial and the
+Lienard-Chipart conditions.
+"""
+
+import math
+
+import numpy as np
+
+from . import _clib
+from . import params as _params
+
+COEFFICIENTS = ("a0", "b1", "c0", "c2", "d1", "d3", "e0", "e2", "r0", "r2", "r4")
+_I = {name: k for k, name in enumerate(COEFFICIENTS)}
+
+
+class LinearModel:
+    """Kernels of one linear bicycle model. See ``generated/whipple.py`` for the public API."""
+
+    def __init__(self, prefix, names, numpy_canonical, numpy_coefficients, checks):
+        self.prefix = prefix
+        self.names = tuple(names)
+        self._np_canonical = numpy_canonical
+        self._np_coefficients = numpy_coefficients
+        self._checks = checks
+
+    # -- backends --------------------------------------------------------------------------
+    def backend(self, backend=None):
+        """'c' or 'numpy': the requested backend, or the best available one."""
+        if backend is None:
+            return "c" if _clib.load() is not None else "numpy"
+        if backend not in ("c", "numpy"):
+            raise ValueError(f"backend must be 'c' or 'numpy', got {backend!r}")
+        if backend == "c" and _clib.load() is None:
+            raise RuntimeError(f"the C backend is not available: {_clib.why_not()}")
+        return backend
+
+    def _c(self, name):
+        return getattr(_clib.load(), f"{self.prefix}_{name}")
+
+    # -- per design ------------------------------------------------------------------------
+    def validate(self, p):
+        return _params.validate(p, self.names, self._checks)
+
+    def _numpy_columns(self, P):
+        return [P.table[:, k] for k in range(len(self.names))]
+
+    def canonical_table(self, P, backend):
+        n = P.table.shape[0]
+        if backend == "c":
+            out = np.empty((n, 16))
+            _clib.check(self._c("canonical")(n, _clib.ptr(P.table), _clib.ptr(out)), "canonical")
+            return out
+        cols = self._np_canonical(*self._numpy_columns(P))
+        return np.stack([np.broadcast_to(c, (n,)) for c in cols], axis=-1)
+
+    def coefficient_table(self, P, backend):
+        key = ("coefficients", backend)
+        hit = P._cache.get(key)
+        if hit is not None:
+            return hit
+        n = P.table.shape[0]
+        if backend == "c":
+            out = np.empty((n, len(COEFFICIENTS)))
+            _clib.check(self._c("coefficients")(n, _clib.ptr(P.table), _clib.ptr(out)),
+                        "coefficients")
+        else:
+            cols = self._np_coefficients(*self._numpy_columns(P))
+            out = np.stack([np.broadcast_to(c, (n,)) for c in cols], axis=-1)
+            if not (out[:, 0] > 0).all():
+                raise ValueError("coefficients: det M <= 0 (mass matrix not positive definite)")
+        out.setflags(write=False)
+        P._cache[key] = out
+        return out
+
+    # -- per point -------------------------------------------------------------------------
+    def _points(self, p, v):
+        P = self.validate(p)
+        v = _params.as_speeds(v)
+        try:
+            shape = np.broadcast_shapes(P.shape, v.shape)
+        except ValueError:
+            raise ValueError(f"speeds v of shape {v.shape} do not broadcast with parameters "
+                             f"of shape {P.shape}") from None
+        design = np.broadcast_to(np.arange(P.table.shape[0], dtype=np.int64).reshape(P.shape),
+                                 shape)
+        return P, np.ascontiguousarray(design).ravel(), \
+            np.ascontiguousarray(np.broadcast_to(v, shape), dtype=np.float64).ravel(), shape
+
+    def charpoly(self, p, v, backend=None):
+        backend = self.backend(backend)
+        P, design, vv, shape = self._points(p, v)
+        coef = self.coefficient_table(P, backend)
+        if backend == "c":
+            out = np.empty((vv.size, 5))
+            _clib.check(self._c("charpoly")(vv.size, coef.shape[0], _clib.ptr(coef),
+                                            _clib.ptr(design, _clib._pi64), _clib.ptr(vv),
+                                            _clib.ptr(out)), "charpoly")
+        else:
+            out = polynomial(coef[design], vv)
+        return out.reshape(shape + (5,))
+
+    def eigenvalues(self, p, v, backend=None):
+        backend = self.backend(backend)
+        P, design, vv, shape = self._points(p, v)
+        coef = self.coefficient_table(P, backend)
+        if backend == "c":
+            re = np.empty((vv.size, 4))
+            im = np.empty((vv.size, 4))
+            _clib.check(self._c("eigenvalues")(vv.size, coef.shape[0], _clib.ptr(coef),
+                                               _clib.ptr(design, _clib._pi64), _clib.ptr(vv),
+                                               _clib.ptr(re), _clib.ptr(im)), "eigenvalues")
+            out = re + 1j * im
+        else:
+            out = polynomial_roots(polynomial(coef[design], vv))
+        return out.reshape(shape + (4,))
+
+    def is_stable(self, p, v, backend=None):
+        backend = self.backend(backend)
+        P, design, vv, shape = self._points(p, v)
+        coef = self.coefficient_table(P, backend)
+        if backend == "c":
+            out = np.empty(vv.size, dtype=np.uint8)
+            _clib.check(self._c("is_stable")(vv.size, coef.shape[0], _clib.ptr(coef),
+                                             _clib.ptr(design, _clib._pi64), _clib.ptr(vv),
+                                             _clib.ptr(out, _clib._u8)), "is_stable")
+            out = out.astype(bool)
+        else:
+            out = lienard_chipart(coef[design], vv)
+        return out.reshape(shape)
+
+    def boundaries(self, p, backend=None):
+        backend = self.backend(backend)
+        P = self.validate(p)
+        coef = self.coefficient_table(P, backend)
+        n = coef.shape[0]
+        if backend == "c":
+            weave = np.empty((n, 2))
+            capsize = np.empty(n)
+            _clib.check(self._c("boundaries")(n, _clib.ptr(coef), _clib.ptr(weave),
+                                              _clib.ptr(capsize)), "boundaries")
+        else:
+            weave, capsize = boundary_speeds(coef)
+        result = {"weave": weave.reshape(P.shape + (2,)),
+                  "capsize": capsize.reshape(P.shape + (1,))}
+        if P.shape == ():
+            result["stable"] = stable_intervals(coef[0])
+        return result
+
+    def state_space(self, p, v, backend=None):
+        backend = self.backend(backend)
+        P = self.validate(p)
+        v = _params.as_speeds(v)
+        shape = np.broadcast_shapes(P.shape, v.shape)
+        can = self.canonical_table(P, backend).reshape(P.shape + (4, 2, 2))
+        M, C1, K0, K2 = (can[..., k, :, :] for k in range(4))
+        g = P["g"][..., None, None]
+        vv = v[..., None, None]
+        Minv = inverse2(M)
+        K = g * K0 + vv**2 * K2
+        A = np.zeros(shape + (4, 4))
+        A[..., 0:2, 2:4] = np.eye(2)
+        A[..., 2:4, 0:2] = -Minv @ K
+        A[..., 2:4, 2:4] = -Minv @ (vv * C1)
+        B = np.zeros(shape + (4, 2))
+        B[..., 2:4, :] = np.broadcast_to(Minv, shape + (2, 2))
+        return A, B
+
+
+# -- numpy implementations of the per-point operations (mirrors of the C kernels) -------------
+def polynomial(coef, v):
+    """a0..a4 at speeds v: a0, b1 v, c0 + c2 v^2, (d1 + d3 v^2) v, e0 + e2 v^2."""
+    c = coef
+    v2 = v * v
+    return np.stack([c[..., _I["a0"]] + 0 * v, c[..., _I["b1"]] * v,
+                     c[..., _I["c0"]] + c[..., _I["c2"]] * v2,
+                     (c[..., _I["d1"]] + c[..., _I["d3"]] * v2) * v,
+                     c[..., _I["e0"]] + c[..., _I["e2"]] * v2], axis=-1)
+
+
+def polynomial_roots(a):
+    """Roots of a0 s^4 + ... + a4 for each row (companion matrices, numpy's eigvals), sorted by
+    real part, then imaginary part."""
+    a = np.asarray(a, dtype=np.float64)
+    n = a.shape[:-1]
+    comp = np.zeros(n + (4, 4))
+    comp[..., 0, :] = -a[..., 1:] / a[..., :1]
+    comp[..., 1, 0] = comp[..., 2, 1] = comp[..., 3, 2] = 1.0
+    roots = np.linalg.eigvals(comp).astype(np.complex128)
+    return np.sort(roots, axis=-1)
+
+
+def lienard_chipart(coef, v):
+    """Pozza (2009) eqs. (3.8)-(3.12): a4 > 0, a3 > 0, a1 > 0 and Delta3 > 0."""
+    c = coef
+    v2 = v * v
+    a1 = c[..., _I["b1"]] * v
+    a3 = (c[..., _I["d1"]] + c[..., _I["d3"]] * v2) * v
+    a4 = c[..., _I["e0"]] + c[..., _I["e2"]] * v2
+    d3 = v2 * (c[..., _I["r0"]] + v2 * (c[..., _I["r2"]] + v2 * c[..., _I["r4"]]))
+    return (a1 > 0) & (a3 > 0) & (a4 > 0) & (d3 > 0)
+
+
+def _quadratic_roots(A, B, C):
+    """Real roots of A x^2 + B x + C (NaN where absent), without cancellation."""
+    A, B, C = np.broadcast_arrays(*(np.asarray(x, dtype=np.float64) for x in (A, B, C)))
+    x1 = np.full(A.shape, np.nan)
+    x2 = np.full(A.shape, np.nan)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        lin = (A == 0) & (B != 0)
+        x1[lin] = -C[lin] / B[lin]
+        disc = B * B - 4 * A * C
+        quad = (A != 0) & (disc >= 0)
+        q = -0.5 * (B + np.copysign(np.sqrt(np.where(quad, disc, 0.0)), B))
+        qz = quad & (q == 0)
+        qn = quad & (q != 0)
+        x1[qn] = q[qn] / A[qn]
+        x2[qn] = C[qn] / q[qn]
+        x1[qz] = 0.0
+    lo = np.fmin(x1, x2)                      # the one root where only one exists
+    hi = np.where(np.isnan(x1) | np.isnan(x2), np.nan, np.fmax(x1, x2))
+    return lo, hi
+
+
+def boundary_speeds(coef):
+    """Weave speeds (n, 2) and capsize speeds (n,) from coefficient rows (see the C header)."""
+    c = np.atleast_2d(coef)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        xc = np.where(c[:, _I["e2"]] != 0, -c[:, _I["e0"]] / c[:, _I["e2"]], -1.0)
+    capsize = np.where(xc > 0, np.sqrt(np.where(xc > 0, xc, 0.0)), np.nan)
+    x1, x2 = _quadratic_roots(c[:, _I["r4"]], c[:, _I["r2"]], c[:, _I["r0"]])
+    weave = np.full((c.shape[0], 2), np.nan)
+    b1, d1, d3 = c[:, _I["b1"]], c[:, _I["d1"]], c[:, _I["d3"]]
+    for x in (x1, x2):
+        ok = (x > 0) & (b1 * (d1 + d3 * x) > 0)
+        speed = np.where(ok, np.sqrt(np.where(ok, x, 0.0)), np.nan)
+        first_free = np.isnan(weave[:, 0])
+        weave[:, 0] = np.where(first_free & ok, speed, weave[:, 0])
+        weave[:, 1] = np.where(~first_free & ok, speed, weave[:, 1])
+    return weave, capsize
+
+
+def stable_intervals(coef):
+    """Open speed intervals (low, high) on v > 0 where the bicycle is asymptotically stable.
+
+    The Lienard-Chipart quantities change sign only at v = 0, the capsize speed, the roots of
+    d1 + d3 v^2 and of r4 v^4 + r2 v^2 + r0; between consecutive such speeds the verdict is
+    constant, so one test point per gap decides it. Boundary speeds themselves are marginal,
+    not stable, so two stable gaps meeting at a speed stay two intervals. ``high`` may be inf.
+    """
+    c = np.asarray(coef, dtype=np.float64)
+    cuts = [0.0]
+    xs = list(_quadratic_roots(c[_I["r4"]], c[_I["r2"]], c[_I["r0"]]))
+    if c[_I["d3"]] != 0:
+        xs.append(-c[_I["d1"]] / c[_I["d3"]])
+    if c[_I["e2"]] != 0:
+        xs.append(-c[_I["e0"]] / c[_I["e2"]])
+    cuts += sorted({math.sqrt(float(x)) for x in xs if np.isfinite(x) and x > 0})
+    tests = [0.5 * (a + b) for a, b in zip(cuts[:-1], cuts[1:])] + [2.0 * cuts[-1] + 1.0]
+    stable = lienard_chipart(c, np.asarray(tests))
+    highs = cuts[1:] + [math.inf]
+    return [(lo, hi) for lo, hi, ok in zip(cuts, highs, stable) if ok]
+
+
+def inverse2(M):
+    """Inverse of (..., 2, 2) matrices in closed form."""
+    det = M[..., 0, 0] * M[..., 1, 1] - M[..., 0, 1] * M[..., 1, 0]
+    inv = np.empty_like(M)
+    inv[..., 0, 0] = M[..., 1, 1] / det
+    inv[..., 1, 1] = M[..., 0, 0] / det
+    inv[..., 0, 1] = -M[..., 0, 1] / det
+    inv[..., 1, 0] = -M[..., 1, 0] / det
+    return inv

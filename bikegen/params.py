@@ -1,0 +1,198 @@
+"""Validation and loading of bicycle parameters.
+
+A parameter set maps names to floats or arrays. :func:`validate` checks it once and returns a
+:class:`Parameters` object (the designs as a contiguous (n, k) array and their broadcast shape);
+kernels accept either a mapping or a ``Parameters`` (no second validation), so a validated set
+can be reused in loops at no cost.
+"""
+
+import difflib
+import math
+import re
+import warnings
+
+import numpy as np
+
+#: Relative amount by which measured principal moments may break the triangle inequality
+#: before it is an error rather than a warning.
+TRIANGLE_TOLERANCE = 0.05
+
+
+class Parameters:
+    """Validated parameters: ``table`` is (n, len(names)) float64, C-contiguous; ``shape`` is the
+    broadcast shape of the designs (n = prod(shape))."""
+
+    __slots__ = ("names", "table", "shape", "_cache")
+
+    def __init__(self, names, table, shape):
+        self.names = tuple(names)
+        self.table = table
+        self.shape = tuple(shape)
+        self._cache = {}
+
+    def __getitem__(self, name):
+        return self.table[:, self.names.index(name)].reshape(self.shape)
+
+    def as_dict(self):
+        """The parameters as a dict of arrays of shape ``self.shape`` (floats when scalar)."""
+        out = {}
+        for k, name in enumerate(self.names):
+            col = self.table[:, k].reshape(self.shape)
+            out[name] = float(col) if col.ndim == 0 else col.copy()
+        return out
+
+    def __repr__(self):
+        return f"Parameters(shape={self.shape}, names={len(self.names)})"
+
+
+def _as_real_array(name, value):
+    if isinstance(value, (str, bytes)):
+        raise TypeError(f"parameter {name!r}: expected a number or array of numbers, got a string")
+    try:
+        arr = np.asarray(value)
+    except Exception as exc:  # ragged lists and the like
+        raise TypeError(f"parameter {name!r}: not a number or regular array ({exc})") from None
+    if arr.dtype == object:
+        try:
+            arr = arr.astype(np.float64)
+        except (TypeError, ValueError):
+            raise TypeError(f"parameter {name!r}: not a number or array of numbers") from None
+    if np.iscomplexobj(arr):
+        raise TypeError(f"parameter {name!r}: complex values are not allowed")
+    if arr.dtype == bool or not (np.issubdtype(arr.dtype, np.number)):
+        raise TypeError(f"parameter {name!r}: expected real numbers, got dtype {arr.dtype}")
+    arr = arr.astype(np.float64, copy=False)
+    bad = ~np.isfinite(arr)
+    if bad.any():
+        where = "" if arr.ndim == 0 else f" at index {tuple(int(i) for i in np.argwhere(bad)[0])}"
+        raise ValueError(f"parameter {name!r}: value is {arr[bad].flat[0]}{where} (must be finite)")
+    return arr
+
+
+def _first_bad(name, arr, mask, problem):
+    if mask.any():
+        idx = np.argwhere(mask)[0]
+        where = "" if arr.ndim == 0 else f" at index {tuple(int(i) for i in idx)}"
+        raise ValueError(f"parameter {name!r}: {problem}{where} (value {arr[tuple(idx)]!r})")
+
+
+def as_speeds(v, name="v"):
+    """Speeds as a float64 array, finite and real."""
+    return _as_real_array(name, v)
+
+
+def validate(p, names, checks=None):
+    """Validate mapping ``p`` against ``names``; return :class:`Parameters`.
+
+    ``checks`` is a callable ``checks(dict_of_arrays)`` for model-specific physical checks.
+    """
+    if isinstance(p, Parameters):
+        if p.names != tuple(names):
+            raise ValueError("Parameters object was validated for another model")
+        return p
+    if not hasattr(p, "keys"):
+        raise TypeError(f"parameters must be a mapping of name -> value, got {type(p).__name__}")
+    unknown = [k for k in p.keys() if k not in names]
+    if unknown:
+        hints = []
+        for k in unknown:
+            close = difflib.get_close_matches(str(k), names, n=1)
+            hints.append(f"{k!r}" + (f" (did you mean {close[0]!r}?)" if close else ""))
+        raise ValueError("unknown parameter name(s): " + ", ".join(hints))
+    missing = [n for n in names if n not in p]
+    if missing:
+        raise ValueError("missing parameter(s): " + ", ".join(missing))
+    arrays = {n: _as_real_array(n, p[n]) for n in names}
+    try:
+        shape = np.broadcast_shapes(*(a.shape for a in arrays.values()))
+    except ValueError:
+        shapes = ", ".join(f"{n}{a.shape}" for n, a in arrays.items() if a.ndim)
+        raise ValueError(f"parameter shapes do not broadcast: {shapes}") from None
+    if checks is not None:
+        checks(arrays)
+    table = np.empty((int(np.prod(shape, dtype=np.int64)), len(names)))
+    for k, n in enumerate(names):
+        table[:, k] = np.broadcast_to(arrays[n], shape).ravel()
+    return Parameters(names, np.ascontiguousarray(table), shape)
+
+
+def check_positive(arrays, names, strict=True):
+    for n in names:
+        a = arrays[n]
+        mask = (a <= 0) if strict else (a < 0)
+        _first_bad(n, a, mask, "must be positive" if strict else "must not be negative")
+
+
+def check_inertia(arrays, body, ixx, iyy, izz, ixz=None, strict=True):
+    """Positive (semi)definite inertia tensor and the triangle inequality of its principal
+    moments; small violations of the inequality (measured data) warn, larger ones raise."""
+    a_xx, a_yy, a_zz = arrays[ixx], arrays[iyy], arrays[izz]
+    a_xz = arrays[ixz] if ixz is not None else np.zeros(())
+    a_xx, a_yy, a_zz, a_xz = np.broadcast_arrays(a_xx, a_yy, a_zz, a_xz)
+    mean = 0.5 * (a_xx + a_zz)
+    rad = np.hypot(0.5 * (a_xx - a_zz), a_xz)
+    p1, p2, p3 = mean + rad, mean - rad, a_yy
+    label = f"{body} inertia ({ixx}, {iyy}, {izz}" + (f", {ixz})" if ixz else ")")
+    if strict:
+        bad = (p1 <= 0) | (p2 <= 0) | (p3 <= 0)
+        problem = "is not positive definite"
+    else:
+        bad = (p1 < 0) | (p2 < 0) | (p3 < 0)
+        problem = "has a negative principal moment"
+    if bad.any():
+        idx = tuple(int(i) for i in np.argwhere(bad)[0]) if bad.ndim else ()
+        where = f" at index {idx}" if idx else ""
+        raise ValueError(f"{label} {problem}{where}: principal moments "
+                         f"{float(p1[idx]):.6g}, {float(p2[idx]):.6g}, {float(p3[idx]):.6g}")
+    scale = np.maximum(np.maximum(p1, p2), p3)
+    excess = np.maximum.reduce([p1 - p2 - p3, p2 - p1 - p3, p3 - p1 - p2])
+    over = excess > 1e-12 * scale
+    if over.any():
+        idx = tuple(int(i) for i in np.argwhere(over)[0]) if over.ndim else ()
+        rel = float(excess[idx] / scale[idx])
+        msg = (f"{label} breaks the triangle inequality of principal moments by {rel:.2%} "
+               f"of the largest moment" + (f" at index {idx}" if idx else ""))
+        if (excess > TRIANGLE_TOLERANCE * scale).any():
+            raise ValueError(msg)
+        warnings.warn(msg, stacklevel=4)
+
+
+_LINE = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*=\s*(\S+?)\s*(?:\+/-\s*(\S+))?\s*$")
+
+
+def load_parameters(path, names, uncertainties=False):
+    """Read a BicycleParameters-style file of ``name = value`` or ``name = value+/-u`` lines.
+
+    Blank lines and lines starting with '#' are skipped; names not in ``names`` are ignored.
+    Returns a dict name -> float, or (values, uncertainties) when ``uncertainties`` is true
+    (uncertainty 0.0 where none is given). Errors name the file and the line.
+    """
+    values, uncs = {}, {}
+    with open(path, encoding="utf-8") as fh:
+        for lineno, raw in enumerate(fh, start=1):
+            line = raw.strip()
+            if not line or line.startswith("#"):
+                continue
+            text = line.replace("+/-", " +/- ").replace("  ", " ")
+            m = _LINE.match(text)
+            if not m:
+                raise ValueError(f"{path}:{lineno}: cannot parse {line!r} "
+                                 "(expected 'name = value' or 'name = value+/-uncertainty')")
+            name, val, unc = m.group(1), m.group(2), m.group(3)
+            try:
+                fval = float(val)
+                func = float(unc) if unc is not None else 0.0
+            except ValueError:
+                raise ValueError(f"{path}:{lineno}: {name}: not a number: {line!r}") from None
+            if not (math.isfinite(fval) and math.isfinite(func)):
+                raise ValueError(f"{path}:{lineno}: {name}: value must be finite")
+            if name in values and name in names:
+                raise ValueError(f"{path}:{lineno}: {name} is given twice")
+            values[name], uncs[name] = fval, func
+    missing = [n for n in names if n not in values]
+    if missing:
+        raise ValueError(f"{path}: missing parameter(s): " + ", ".join(missing))
+    vals = {n: values[n] for n in names}
+    if uncertainties:
+        return vals, {n: uncs[n] for n in names}
+    return vals

@@ -1,0 +1,101 @@
+"""A small printer: CasADi SX algorithm -> straight-line C99 or numpy statements.
+
+CasADi sorts an SX function into a sequence of instructions on a work vector (common
+subexpressions shared, work slots reused). This module prints that sequence, instruction by
+instruction, as C99 (scalars ``w0, w1, ...``) or numpy (arrays, elementwise), so both backends
+execute the same operations in the same order. The statements are handed to the Jinja2
+templates, which hold the layout.
+"""
+
+import dataclasses
+
+import casadi as ca
+
+_BINARY = {
+    ca.OP_ADD: "({a} + {b})", ca.OP_SUB: "({a} - {b})",
+    ca.OP_MUL: "({a} * {b})", ca.OP_DIV: "({a} / {b})",
+}
+_UNARY_C = {
+    ca.OP_NEG: "(-{a})", ca.OP_SQ: "({a} * {a})", ca.OP_TWICE: "(2.0 * {a})",
+    ca.OP_SQRT: "sqrt({a})", ca.OP_SIN: "sin({a})", ca.OP_COS: "cos({a})",
+    ca.OP_TAN: "tan({a})", ca.OP_INV: "(1.0 / {a})", ca.OP_FABS: "fabs({a})",
+    ca.OP_EXP: "exp({a})", ca.OP_LOG: "log({a})", ca.OP_ASSIGN: "{a}",
+    ca.OP_ATAN: "atan({a})", ca.OP_ASIN: "asin({a})", ca.OP_ACOS: "acos({a})",
+}
+_UNARY_NP = {
+    ca.OP_NEG: "(-{a})", ca.OP_SQ: "({a} * {a})", ca.OP_TWICE: "(2.0 * {a})",
+    ca.OP_SQRT: "np.sqrt({a})", ca.OP_SIN: "np.sin({a})", ca.OP_COS: "np.cos({a})",
+    ca.OP_TAN: "np.tan({a})", ca.OP_INV: "(1.0 / {a})", ca.OP_FABS: "np.abs({a})",
+    ca.OP_EXP: "np.exp({a})", ca.OP_LOG: "np.log({a})", ca.OP_ASSIGN: "{a}",
+    ca.OP_ATAN: "np.arctan({a})", ca.OP_ASIN: "np.arcsin({a})", ca.OP_ACOS: "np.arccos({a})",
+}
+_POW = {ca.OP_POW, ca.OP_CONSTPOW}
+
+
+def _const(value):
+    text = repr(float(value))
+    if text in ("inf", "-inf", "nan"):
+        raise ValueError(f"non-finite constant {text} in generated code")
+    return text
+
+
+@dataclasses.dataclass
+class Program:
+    """A printed SX function: its statements and sizes, ready for a template."""
+
+    name: str
+    n_work: int
+    input_sizes: list
+    output_sizes: list
+    input_names: list
+    output_names: list
+    statements: list
+
+
+def print_function(fn, backend, inputs=None, outputs=None):
+    """Print CasADi Function ``fn`` for ``backend`` ('c' or 'numpy').
+
+    ``inputs[i]`` / ``outputs[i]`` give the expression used to read input i's element k and to
+    write output i's element k, as format strings with ``{k}``; defaults: ``in{i}[{k}]`` and
+    ``out{i}[{k}]``.
+    """
+    if backend not in ("c", "numpy"):
+        raise ValueError(backend)
+    unary = _UNARY_C if backend == "c" else _UNARY_NP
+    pw = "pow({a}, {b})" if backend == "c" else "np.power({a}, {b})"
+    n_in, n_out = fn.n_in(), fn.n_out()
+    inputs = inputs or [f"in{i}[{{k}}]" for i in range(n_in)]
+    outputs = outputs or [f"out{i}[{{k}}]" for i in range(n_out)]
+    for i in range(n_in):
+        if not fn.sparsity_in(i).is_dense():
+            raise ValueError("inputs must be dense")
+    for i in range(n_out):
+        if not fn.sparsity_out(i).is_dense():
+            raise ValueError("outputs must be dense (use casadi.densify)")
+    lines = []
+    for k in range(fn.n_instructions()):
+        op = fn.instruction_id(k)
+        i_in = fn.instruction_input(k)
+        i_out = fn.instruction_output(k)
+        if op == ca.OP_INPUT:
+            lines.append(f"w{i_out[0]} = {inputs[i_in[0]].format(k=i_in[1])}")
+        elif op == ca.OP_OUTPUT:
+            lines.append(f"{outputs[i_out[0]].format(k=i_out[1])} = w{i_in[0]}")
+        elif op == ca.OP_CONST:
+            lines.append(f"w{i_out[0]} = {_const(fn.instruction_constant(k))}")
+        elif op in _BINARY:
+            lines.append(f"w{i_out[0]} = " + _BINARY[op].format(a=f"w{i_in[0]}", b=f"w{i_in[1]}"))
+        elif op in _POW:
+            lines.append(f"w{i_out[0]} = " + pw.format(a=f"w{i_in[0]}", b=f"w{i_in[1]}"))
+        elif op in unary:
+            lines.append(f"w{i_out[0]} = " + unary[op].format(a=f"w{i_in[0]}"))
+        else:
+            raise NotImplementedError(f"CasADi operation {op} in {fn.name()}")
+    return Program(
+        name=fn.name(), n_work=fn.sz_w(),
+        input_sizes=[fn.nnz_in(i) for i in range(n_in)],
+        output_sizes=[fn.nnz_out(i) for i in range(n_out)],
+        input_names=[fn.name_in(i) for i in range(n_in)],
+        output_names=[fn.name_out(i) for i in range(n_out)],
+        statements=lines,
+    )
