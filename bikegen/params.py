@@ -96,7 +96,9 @@ def validate(p, names, checks=None):
     if unknown:
         hints = []
         for k in unknown:
-            close = difflib.get_close_matches(str(k), names, n=1)
+            lower = {n.lower(): n for n in names}
+            close = ([lower[str(k).lower()]] if str(k).lower() in lower
+                     else difflib.get_close_matches(str(k), names, n=1))
             hints.append(f"{k!r}" + (f" (did you mean {close[0]!r}?)" if close else ""))
         raise ValueError("unknown parameter name(s): " + ", ".join(hints))
     missing = [n for n in names if n not in p]

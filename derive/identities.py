@@ -60,12 +60,15 @@ def is_identity(expr):
 
 
 def random_point(rng, names=par.NAMES):
-    """A random rational parameter point: a dict symbol -> Rational, plus S, Co exact."""
+    """A random rational parameter point: a dict symbol -> Rational, plus S, Co exact.
+
+    Values are positive, so the denominators of the closed forms (masses, radii, wheelbase)
+    cannot vanish; signs play no part in a polynomial identity."""
     point = {}
     for name in names:
         if name == "lam":
             continue
-        point[par.BY_NAME[name]] = sp.Rational(rng.randint(-997, 997), rng.randint(1, 97))
+        point[par.BY_NAME[name]] = sp.Rational(rng.randint(1, 997), rng.randint(1, 97))
     t = sp.Rational(rng.randint(-60, 60), rng.randint(1, 97))
     point[S] = 2 * t / (1 + t**2)
     point[Co] = (1 - t**2) / (1 + t**2)
