@@ -1,0 +1,38 @@
+"""``make demo``: the benchmark bicycle end to end -- weave and capsize speeds, the stable
+range, and the eigenvalues-versus-speed figure in out/."""
+
+import argparse
+import pathlib
+import sys
+
+import numpy as np
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", default="out", help="folder for the figures (default: out)")
+    args = ap.parse_args(argv)
+    from generated import whipple
+    from . import plots
+
+    p = whipple.benchmark_parameters()
+    b = whipple.boundaries(p)
+    print("Benchmark bicycle (Meijaard et al. 2007), linearized Whipple model")
+    print(f"  kernels: {whipple.backend()} backend")
+    print(f"  weave speed   {b['weave'][0]:.6f} m/s")
+    print(f"  capsize speed {b['capsize'][0]:.6f} m/s")
+    for lo, hi in b["stable"]:
+        print(f"  self-stable for {lo:.6f} < v < {hi:.6f} m/s")
+    speeds = np.linspace(0, 10, 1001)
+    eig = whipple.eigenvalues(p, speeds)
+    out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / "benchmark_eigenvalues.png"
+    plots.eigenvalues_vs_speed(speeds, eig, b, title="Benchmark bicycle: eigenvalues vs speed",
+                               path=path)
+    print(f"  figure: {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
