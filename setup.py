@@ -4,6 +4,7 @@ The build is optional: without a working C compiler the install still succeeds a
 falls back to the generated numpy kernels (and says so once at run time).
 """
 
+import glob
 import sys
 
 from setuptools import Extension, setup
@@ -35,7 +36,7 @@ class OptionalBuildExt(build_ext):
 
 kernels = Extension(
     "bikegen._kernels",
-    sources=["generated/c/bikegen_whipple.c"],
+    sources=sorted(glob.glob("generated/c/*.c")),
     include_dirs=["generated/c"],
     extra_compile_args=["-std=c99", "-O3", "-ffp-contract=off"],
     py_limited_api=False,

@@ -67,15 +67,29 @@ def load():
         try:
             lib = ctypes.CDLL(str(path))
             for name, argtypes in SIGNATURES.items():
-                fn = getattr(lib, name)
-                fn.argtypes = argtypes
-                fn.restype = ctypes.c_int
+                _declare(lib, name, argtypes)
             _LIB = lib
         except (OSError, AttributeError) as exc:
             _WHY = f"compiled kernels at {path} could not be loaded: {exc}"
     if _LIB is None:
         warnings.warn(f"bikegen: {_WHY}; using the numpy kernels", RuntimeWarning, stacklevel=3)
     return _LIB
+
+
+def _declare(lib, name, argtypes, restype=ctypes.c_int):
+    fn = getattr(lib, name)
+    fn.argtypes = argtypes
+    fn.restype = restype
+    return fn
+
+
+def function(name, argtypes, restype=ctypes.c_int):
+    """A C entry point of the library with its signature set (None without the library).
+    Generated modules other than whipple declare their functions through this."""
+    lib = load()
+    if lib is None:
+        return None
+    return _declare(lib, name, argtypes, restype)
 
 
 def why_not():

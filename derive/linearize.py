@@ -151,3 +151,13 @@ def is_zero(expr):
     if expr == 0:
         return True
     return canonical(expr) == 0
+
+
+_CACHE = {}
+
+
+def cached():
+    """:func:`linearize` computed once per process (derive targets and claims share it)."""
+    if "result" not in _CACHE:
+        _CACHE["result"] = linearize()
+    return _CACHE["result"]

@@ -30,4 +30,4 @@ def linearized():
     """derive.linearize.linearize() -- the Kane's-method derivation and its linearization."""
     pytest.importorskip("sympy")
     from derive import linearize
-    return linearize.linearize()
+    return linearize.cached()

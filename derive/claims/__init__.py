@@ -1,0 +1,59 @@
+"""The claims ledger: every printed equation or reported result of the source documents, with a
+verdict computed by checking it against the project's own derivations.
+
+Each checking module (``derive.claims.<document>``) exposes ``claims()`` returning a list of
+:class:`Claim`; ``derive.target_claims`` renders them into ``generated/CLAIMS.md`` (for
+people) and ``generated/claims.json`` (for machines). A claim's verdict must come out of a check
+run here, and ``test`` names the test that re-checks it.
+
+Verdicts (one word each):
+  holds             right as printed;
+  typo              a slip whose intended, correct meaning is clear;
+  wrong             false as printed and not a mere slip;
+  not-reproducible  a reported result (number, simulation outcome) our computation does not
+                    reproduce;
+  needs-assumption  true or false depending on a choice the document leaves open (say which);
+  unverifiable      depends on material we do not have.
+"""
+
+import dataclasses
+import importlib
+
+VERDICTS = ("holds", "typo", "wrong", "not-reproducible", "needs-assumption", "unverifiable")
+
+#: Checking modules, in ledger order.
+DOCUMENTS = ()
+
+
+@dataclasses.dataclass
+class Claim:
+    """One row of the ledger."""
+
+    id: str          # e.g. "thesis:A.M", "paper:(7)"
+    source: str      # the document, e.g. "Pozza (2009), Dinamica della bicicletta"
+    where: str       # where it is printed, e.g. "App. A, matrix M"
+    statement: str   # the printed statement (translated where needed), quoted
+    verdict: str     # one of VERDICTS
+    correct: str     # LaTeX of the correct form ("" when it holds as printed)
+    sympy: str = ""  # SymPy form of the correct expression, where it is one
+    test: str = ""   # test node id, e.g. "tests/test_claims_thesis.py::test_mass_matrix"
+    note: str = ""   # how it was checked, the numbers, the assumption chosen
+
+    def __post_init__(self):
+        if self.verdict not in VERDICTS:
+            raise ValueError(f"claim {self.id}: verdict {self.verdict!r} is not one of {VERDICTS}")
+
+    def as_json(self):
+        return dataclasses.asdict(self)
+
+
+def collect():
+    """All claims of all documents, in ledger order; ids must be unique."""
+    out = []
+    for name in DOCUMENTS:
+        out.extend(importlib.import_module(name).claims())
+    ids = [c.id for c in out]
+    dupes = sorted({i for i in ids if ids.count(i) > 1})
+    if dupes:
+        raise ValueError(f"duplicate claim ids: {dupes}")
+    return out

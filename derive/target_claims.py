@@ -1,0 +1,21 @@
+"""Code-generation target: the claims ledger, generated/CLAIMS.md and generated/claims.json."""
+
+import json
+
+from . import claims as _claims
+from .progress import step
+
+SOURCES = ["derive/claims/"]
+
+
+def files():
+    with step("claims ledger"):
+        rows = _claims.collect()
+    counts = {v: sum(1 for c in rows if c.verdict == v) for v in _claims.VERDICTS}
+    data = {"claims": [c.as_json() for c in rows]}
+    return {
+        "CLAIMS.md": ("claims/CLAIMS.md.j2", {"claims": rows, "counts": counts,
+                                              "verdicts": _claims.VERDICTS}),
+        "claims.json": ("claims/claims.json.j2", {
+            "json_text": json.dumps(data, indent=1, sort_keys=True, ensure_ascii=False)}),
+    }
