@@ -60,14 +60,17 @@ def program(fn, backend, doc):
     return prog
 
 
-def render_all(out_dir):
-    """Derive and render every generated file into ``out_dir``."""
+def render_all(out_dir, only=None):
+    """Derive and render the generated files of every target (or of the targets in ``only``)
+    into ``out_dir``."""
     import importlib
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(TEMPLATES)),
                              undefined=jinja2.StrictUndefined, keep_trailing_newline=True,
                              autoescape=False)
     files = {}
     for name in TARGETS:
+        if only is not None and name not in only:
+            continue
         target = importlib.import_module(name)
         for rel, (template, context) in target.files().items():
             if rel in files:
@@ -104,12 +107,22 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=str(ROOT / "generated"))
     ap.add_argument("--check", action="store_true")
+    ap.add_argument("--only", action="append", metavar="TARGET",
+                    help="re-render only this target (e.g. derive.target_whipple), keeping the "
+                         "other files of --out; for development, may be repeated")
     args = ap.parse_args(argv)
     target = pathlib.Path(args.out).resolve()
     _recover(target)
     tmp = pathlib.Path(tempfile.mkdtemp(prefix=".generated-", dir=target.parent))
     try:
-        render_all(tmp)
+        if args.only:
+            unknown = [t for t in args.only if t not in TARGETS]
+            if unknown:
+                ap.error(f"unknown target(s) {unknown}; known: {list(TARGETS)}")
+            if target.exists():
+                shutil.copytree(target, tmp, dirs_exist_ok=True,
+                                ignore=shutil.ignore_patterns("__pycache__"))
+        render_all(tmp, only=args.only)
         if same_tree(tmp, target):
             print(f"{target} is up to date", file=sys.stderr)
             return 0

@@ -137,40 +137,67 @@ static inline void bg_qr_quad_(double p, double c, double *r1, double *i1,
     }
 }
 
-/* Largest real root of x^3 + c2 x^2 + c1 x + c0 (coefficients of moderate
-   size), closed form plus one guarded Newton step. */
-static inline double bg_qr_cubic_max_(double c2, double c1, double c0)
+/* Approximate reciprocal of s >= 0 as a power of two (within a factor 2);
+   used only for weighting residuals.  Returns 1 for s == 0. */
+static inline double bg_qr_inv2_(double s)
 {
-    double s = c2 * (1.0 / 3.0);
-    double P3 = (c1 - c2 * s) * (1.0 / 3.0);          /* P/3 */
-    double Q2 = 0.5 * (c0 - s * c1) + s * s * s;      /* Q/2 */
-    double disc = Q2 * Q2 + P3 * P3 * P3;
-    double z, x, f, df;
-    if (disc <= 0.0) {
-        /* three real roots: z = 2 rho cos(theta/3), cos(theta) = -Q2/rho^3 */
-        double rho = sqrt(-P3);
-        if (rho > 0.0) {
-            double ct = -Q2 / (rho * rho * rho);
-            if (ct > 1.0) ct = 1.0;
-            if (ct < -1.0) ct = -1.0;
-            z = 2.0 * rho * cos(acos(ct) * (1.0 / 3.0));
-        } else {
-            z = 0.0;
-        }
-    } else {
-        double T = -Q2 - copysign(sqrt(disc), Q2);
-        double u = cbrt(T);
-        z = (u != 0.0) ? u - P3 / u : 0.0;
-    }
-    x = z - s;
-    f = ((x + c2) * x + c1) * x + c0;
-    df = (3.0 * x + 2.0 * c2) * x + c1;
+    bg_qr_bits_ v;
+    unsigned long long e;
+    v.d = s;
+    e = (v.u >> 52) & 0x7ffu;
+    if (e == 0) return s == 0.0 ? 1.0 : 0x1p1000;
+    if (e >= 2046) return 0x1p-1000;
+    v.u = (2046u - e) << 52;
+    return v.d;
+}
+
+/* One guarded Newton step for a root of x^3 + c2 x^2 + c1 x + c0. */
+static inline double bg_qr_cubic_polish_(double x, double c2, double c1, double c0)
+{
+    double f = ((x + c2) * x + c1) * x + c0;
+    double df = (3.0 * x + 2.0 * c2) * x + c1;
     if (df != 0.0) {
         double dx = f / df;
         if (fabs(dx) <= 1e-3 * (1.0 + fabs(x)))
             x -= dx;
     }
     return x;
+}
+
+/* Real roots of x^3 + c2 x^2 + c1 x + c0 (coefficients of moderate size):
+   returns 1 (r[0] the only real root) or 3 (r[0] >= r[1] >= r[2]). */
+static inline int bg_qr_cubic_(double c2, double c1, double c0, double r[3])
+{
+    double s = c2 * (1.0 / 3.0);
+    double P3 = (c1 - c2 * s) * (1.0 / 3.0);          /* P/3 */
+    double Q2 = 0.5 * (c0 - s * c1) + s * s * s;      /* Q/2 */
+    double disc = Q2 * Q2 + P3 * P3 * P3;
+    if (disc <= 0.0) {
+        /* three real roots: z_k = 2 rho cos((theta - 2 pi k)/3),
+           cos(theta) = -Q2/rho^3 */
+        double rho = sqrt(-P3);
+        double z0 = 0.0, z1 = 0.0, z2 = 0.0;
+        if (rho > 0.0) {
+            double ct = -Q2 / (rho * rho * rho), cs, sn;
+            if (ct > 1.0) ct = 1.0;
+            if (ct < -1.0) ct = -1.0;
+            cs = cos(acos(ct) * (1.0 / 3.0));     /* in [1/2, 1] */
+            sn = sqrt(fabs(1.0 - cs * cs)) * 1.73205080756887729353;
+            z0 = 2.0 * rho * cs;
+            z1 = rho * (sn - cs);
+            z2 = -rho * (sn + cs);
+        }
+        r[0] = bg_qr_cubic_polish_(z0 - s, c2, c1, c0);
+        r[1] = bg_qr_cubic_polish_(z1 - s, c2, c1, c0);
+        r[2] = bg_qr_cubic_polish_(z2 - s, c2, c1, c0);
+        return 3;
+    } else {
+        double T = -Q2 - copysign(sqrt(disc), Q2);
+        double u = cbrt(T);
+        double z = (u != 0.0) ? u - P3 / u : 0.0;
+        r[0] = bg_qr_cubic_polish_(z - s, c2, c1, c0);
+        return 1;
+    }
 }
 
 /* Weighted residual of the quartic factorisation. */
@@ -197,10 +224,10 @@ static inline double bg_qr_newton4_(double x[4], const double c[4])
         double s1 = fabs(x[1]) + fabs(x[3]) + fabs(x[0] * x[2]) + fabs(c[1]);
         double s2 = fabs(x[0] * x[3]) + fabs(x[2] * x[1]) + fabs(c[2]);
         double s3 = fabs(x[1] * x[3]) + fabs(c[3]);
-        w[0] = s0 > 0.0 ? 1.0 / s0 : 1.0;
-        w[1] = s1 > 0.0 ? 1.0 / s1 : 1.0;
-        w[2] = s2 > 0.0 ? 1.0 / s2 : 1.0;
-        w[3] = s3 > 0.0 ? 1.0 / s3 : 1.0;
+        w[0] = bg_qr_inv2_(s0);
+        w[1] = bg_qr_inv2_(s1);
+        w[2] = bg_qr_inv2_(s2);
+        w[3] = bg_qr_inv2_(s3);
     }
     e = bg_qr_res4_(x, c, w, F);
     for (it = 0; it < 8 && e > 2e-15; ++it) {
@@ -234,7 +261,11 @@ static inline double bg_qr_newton4_(double x[4], const double c[4])
 static inline void bg_qr_cubic_roots_(double A, double B, double C,
                                       double re[3], double im[3])
 {
-    double r = bg_qr_cubic_max_(A, B, C);
+    double rr[3], r;
+    if (bg_qr_cubic_(A, B, C, rr) == 3 && rr[0] - rr[1] < rr[1] - rr[2])
+        r = rr[2];                     /* most isolated real root */
+    else
+        r = rr[0];
     double e1 = A + r;
     double e0 = (r != 0.0) ? -C / r : B + r * e1;
     double w1, w2, w3, G1, G2, G3, e;
@@ -243,9 +274,9 @@ static inline void bg_qr_cubic_roots_(double A, double B, double C,
         double s1 = fabs(e1) + fabs(r) + fabs(A);
         double s2 = fabs(e0) + fabs(r * e1) + fabs(B);
         double s3 = fabs(r * e0) + fabs(C);
-        w1 = s1 > 0.0 ? 1.0 / s1 : 1.0;
-        w2 = s2 > 0.0 ? 1.0 / s2 : 1.0;
-        w3 = s3 > 0.0 ? 1.0 / s3 : 1.0;
+        w1 = bg_qr_inv2_(s1);
+        w2 = bg_qr_inv2_(s2);
+        w3 = bg_qr_inv2_(s3);
     }
     G1 = e1 - r - A;
     G2 = e0 - r * e1 - B;
@@ -284,33 +315,54 @@ static inline void bg_qr_general_(double A, double B, double C, double D,
 {
     double c[4];
     double x[4];
-    double phi, hA = 0.5 * A, m2, n2, mn, m, n, bp, bm;
+    double phis[3], hA = 0.5 * A, ebest = 0.0;
     double res;
+    int nphi, j;
     c[0] = A; c[1] = B; c[2] = C; c[3] = D;
 
-    phi = bg_qr_cubic_max_(-B, A * C - 4.0 * D, D * (4.0 * B - A * A) - C * C);
-    m2 = hA * hA - B + phi;
-    n2 = 0.25 * phi * phi - D;
-    mn = 0.25 * (A * phi - 2.0 * C);
-    if (m2 < 0.0) m2 = 0.0;
-    if (n2 < 0.0) n2 = 0.0;
-    /* take m or n from its square, whichever has less relative cancellation */
-    if (m2 * (0.25 * phi * phi + fabs(D)) >= n2 * (hA * hA + fabs(B) + fabs(phi))) {
-        m = sqrt(m2);
-        n = (m > 0.0) ? mn / m : sqrt(n2);
-    } else {
-        n = sqrt(n2);
-        m = (n > 0.0) ? mn / n : sqrt(m2);
+    nphi = bg_qr_cubic_(-B, A * C - 4.0 * D, D * (4.0 * B - A * A) - C * C, phis);
+    /* every real resolvent root gives a candidate factorisation; keep the one
+       with the smallest weighted residual (rounding can make a complex pair
+       of resolvent roots look real, so "largest root" alone is not safe) */
+    for (j = 0; j < nphi; ++j) {
+        double phi = phis[j], y[4], F[4], w[4], e;
+        double m2 = hA * hA - B + phi;
+        double n2 = 0.25 * phi * phi - D;
+        double mn = 0.25 * (A * phi - 2.0 * C);
+        double m, n, bp, bm;
+        if (m2 < 0.0) m2 = 0.0;
+        if (n2 < 0.0) n2 = 0.0;
+        /* m or n from its square, whichever has less relative cancellation */
+        if (m2 * (0.25 * phi * phi + fabs(D)) >= n2 * (hA * hA + fabs(B) + fabs(phi))) {
+            m = sqrt(m2);
+            n = (m > 0.0) ? mn / m : sqrt(n2);
+        } else {
+            n = sqrt(n2);
+            m = (n > 0.0) ? mn / n : sqrt(m2);
+        }
+        bp = 0.5 * phi + n;
+        bm = 0.5 * phi - n;
+        if (fabs(bp) >= fabs(bm)) {
+            if (bp != 0.0) bm = D / bp;
+        } else {
+            bp = D / bm;
+        }
+        y[0] = hA + m; y[1] = bp;
+        y[2] = hA - m; y[3] = bm;
+        if (nphi == 1) {
+            x[0] = y[0]; x[1] = y[1]; x[2] = y[2]; x[3] = y[3];
+            break;
+        }
+        w[0] = bg_qr_inv2_(fabs(y[0]) + fabs(y[2]) + fabs(A));
+        w[1] = bg_qr_inv2_(fabs(y[1]) + fabs(y[3]) + fabs(y[0] * y[2]) + fabs(B));
+        w[2] = bg_qr_inv2_(fabs(y[0] * y[3]) + fabs(y[2] * y[1]) + fabs(C));
+        w[3] = bg_qr_inv2_(fabs(y[1] * y[3]) + fabs(D));
+        e = bg_qr_res4_(y, c, w, F);
+        if (j == 0 || e < ebest) {
+            ebest = e;
+            x[0] = y[0]; x[1] = y[1]; x[2] = y[2]; x[3] = y[3];
+        }
     }
-    bp = 0.5 * phi + n;
-    bm = 0.5 * phi - n;
-    if (fabs(bp) >= fabs(bm)) {
-        if (bp != 0.0) bm = D / bp;
-    } else {
-        bp = D / bm;
-    }
-    x[0] = hA + m; x[1] = bp;
-    x[2] = hA - m; x[3] = bm;
 
     res = bg_qr_newton4_(x, c);
     bg_qr_quad_(x[0], x[1], &re[0], &im[0], &re[1], &im[1]);
