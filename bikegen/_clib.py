@@ -35,8 +35,11 @@ SIGNATURES = {
     "bg_whipple_canonical": [_i64, _d, _d],
     "bg_whipple_coefficients": [_i64, _d, _d],
     "bg_whipple_charpoly": [_i64, _i64, _d, _pi64, _d, _d],
-    "bg_whipple_eigenvalues": [_i64, _i64, _d, _pi64, _d, _d, _d],
+    "bg_whipple_eigenvalues": [_i64, _i64, _d, _pi64, _d, _d],
     "bg_whipple_is_stable": [_i64, _i64, _d, _pi64, _d, _u8],
+    "bg_whipple_charpoly_grid": [_i64, _d, _i64, _d, _i64, _i64, _d],
+    "bg_whipple_eigenvalues_grid": [_i64, _d, _i64, _d, _i64, _i64, _d],
+    "bg_whipple_is_stable_grid": [_i64, _d, _i64, _d, _i64, _i64, _u8],
     "bg_whipple_boundaries": [_i64, _d, _d, _d],
 }
 

@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from . import _clib
+from . import _clib, _parallel
 from . import params as _params
 
 COEFFICIENTS = ("a0", "b1", "c0", "c2", "d1", "d3", "e0", "e2", "r0", "r2", "r4")
@@ -79,7 +79,9 @@ class LinearModel:
         return out
 
     # -- per point -------------------------------------------------------------------------
-    def _points(self, p, v):
+    def _layout(self, p, v):
+        """Validated designs, speeds and the output shape; ``grid`` when the broadcast is an
+        outer product (design axes before speed axes), so point j is (j // nv, j % nv)."""
         P = self.validate(p)
         v = _params.as_speeds(v)
         try:
@@ -87,52 +89,75 @@ class LinearModel:
         except ValueError:
             raise ValueError(f"speeds v of shape {v.shape} do not broadcast with parameters "
                              f"of shape {P.shape}") from None
-        design = np.broadcast_to(np.arange(P.table.shape[0], dtype=np.int64).reshape(P.shape),
-                                 shape)
-        return P, np.ascontiguousarray(design).ravel(), \
-            np.ascontiguousarray(np.broadcast_to(v, shape), dtype=np.float64).ravel(), shape
+        nd_axes = len(shape)
+        sp = (1,) * (nd_axes - len(P.shape)) + P.shape
+        sv = (1,) * (nd_axes - len(v.shape)) + v.shape
+        kinds = [("p" if a > 1 else "") + ("v" if b > 1 else "") for a, b in zip(sp, sv)]
+        kinds = [k for k in kinds if k]
+        grid = "pv" not in kinds and kinds == sorted(kinds, key=lambda k: k == "v")
+        return P, v, shape, grid
+
+    def _points(self, P, v, shape, grid, start, stop):
+        """(design index, speed) arrays of the flat points [start, stop)."""
+        if grid:
+            nv = v.size
+            j = np.arange(start, stop, dtype=np.int64)
+            return j // nv, np.ascontiguousarray(v, dtype=np.float64).ravel()[j % nv]
+        ids = np.arange(P.table.shape[0], dtype=np.int64).reshape(P.shape)
+        design = np.ascontiguousarray(np.broadcast_to(ids, shape).flat[start:stop])
+        speed = np.ascontiguousarray(np.broadcast_to(v, shape).flat[start:stop], dtype=np.float64)
+        return design, speed
+
+    def _per_point(self, kind, p, v, backend):
+        backend = self.backend(backend)
+        P, v, shape, grid = self._layout(p, v)
+        coef = self.coefficient_table(P, backend)
+        total = int(np.prod(shape, dtype=np.int64))
+        width, dtype = {"charpoly": (5, np.float64), "eigenvalues": (4, np.complex128),
+                        "is_stable": (1, np.uint8)}[kind]
+        out = np.empty((total, width), dtype=dtype)
+        vflat = np.ascontiguousarray(v, dtype=np.float64).ravel()
+        nd = coef.shape[0]
+
+        if backend == "c":
+            pointer = _clib._u8 if kind == "is_stable" else _clib._d
+            raw = out.view(np.uint8 if kind == "is_stable" else np.float64).reshape(total, -1)
+
+            def work(start, stop):
+                dst = raw[start:stop]
+                if grid:
+                    rc = self._c(kind + "_grid")(nd, _clib.ptr(coef), vflat.size, _clib.ptr(vflat),
+                                                 start, stop - start, _clib.ptr(dst, pointer))
+                else:
+                    design, speed = self._points(P, v, shape, grid, start, stop)
+                    rc = self._c(kind)(stop - start, nd, _clib.ptr(coef),
+                                       _clib.ptr(design, _clib._pi64), _clib.ptr(speed),
+                                       _clib.ptr(dst, pointer))
+                _clib.check(rc, kind)
+        else:
+            def work(start, stop):
+                design, speed = self._points(P, v, shape, grid, start, stop)
+                c = coef[design]
+                if kind == "charpoly":
+                    out[start:stop] = polynomial(c, speed)
+                elif kind == "eigenvalues":
+                    out[start:stop] = polynomial_roots(polynomial(c, speed))
+                else:
+                    out[start:stop, 0] = lienard_chipart(c, speed)
+
+        _parallel.run(total, work)
+        if kind == "is_stable":
+            return out.view(bool).reshape(shape)
+        return out.reshape(shape + (width,))
 
     def charpoly(self, p, v, backend=None):
-        backend = self.backend(backend)
-        P, design, vv, shape = self._points(p, v)
-        coef = self.coefficient_table(P, backend)
-        if backend == "c":
-            out = np.empty((vv.size, 5))
-            _clib.check(self._c("charpoly")(vv.size, coef.shape[0], _clib.ptr(coef),
-                                            _clib.ptr(design, _clib._pi64), _clib.ptr(vv),
-                                            _clib.ptr(out)), "charpoly")
-        else:
-            out = polynomial(coef[design], vv)
-        return out.reshape(shape + (5,))
+        return self._per_point("charpoly", p, v, backend)
 
     def eigenvalues(self, p, v, backend=None):
-        backend = self.backend(backend)
-        P, design, vv, shape = self._points(p, v)
-        coef = self.coefficient_table(P, backend)
-        if backend == "c":
-            re = np.empty((vv.size, 4))
-            im = np.empty((vv.size, 4))
-            _clib.check(self._c("eigenvalues")(vv.size, coef.shape[0], _clib.ptr(coef),
-                                               _clib.ptr(design, _clib._pi64), _clib.ptr(vv),
-                                               _clib.ptr(re), _clib.ptr(im)), "eigenvalues")
-            out = re + 1j * im
-        else:
-            out = polynomial_roots(polynomial(coef[design], vv))
-        return out.reshape(shape + (4,))
+        return self._per_point("eigenvalues", p, v, backend)
 
     def is_stable(self, p, v, backend=None):
-        backend = self.backend(backend)
-        P, design, vv, shape = self._points(p, v)
-        coef = self.coefficient_table(P, backend)
-        if backend == "c":
-            out = np.empty(vv.size, dtype=np.uint8)
-            _clib.check(self._c("is_stable")(vv.size, coef.shape[0], _clib.ptr(coef),
-                                             _clib.ptr(design, _clib._pi64), _clib.ptr(vv),
-                                             _clib.ptr(out, _clib._u8)), "is_stable")
-            out = out.astype(bool)
-        else:
-            out = lienard_chipart(coef[design], vv)
-        return out.reshape(shape)
+        return self._per_point("is_stable", p, v, backend)
 
     def boundaries(self, p, backend=None):
         backend = self.backend(backend)

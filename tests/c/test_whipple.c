@@ -56,7 +56,7 @@ int main(void)
     check(close_rel(capsize, capsize_ref, 1e-12, 0), "capsize speed", capsize, capsize_ref);
 
     for (row = 0; row < nrows; ++row) {
-        double v, want_re[4], want_im[4], re[4], im[4], a[5];
+        double v, want_re[4], want_im[4], re[4], im[4], a[5], z[8], zg[8];
         int64_t design = 0;
         unsigned char stable;
         double max_re = -INFINITY;
@@ -64,7 +64,13 @@ int main(void)
         for (k = 0; k < 4; ++k) {
             if (scanf("%lf %lf", &want_re[k], &want_im[k]) != 2) { printf("bad input\n"); return 2; }
         }
-        check(bg_whipple_eigenvalues(1, 1, coef, &design, &v, re, im) == BG_OK, "eig rc", 0, 0);
+        check(bg_whipple_eigenvalues(1, 1, coef, &design, &v, z) == BG_OK, "eig rc", 0, 0);
+        check(bg_whipple_eigenvalues_grid(1, coef, 1, &v, 0, 1, zg) == BG_OK, "grid eig rc", 0, 0);
+        for (k = 0; k < 4; ++k) {
+            re[k] = z[2 * k];
+            im[k] = z[2 * k + 1];
+            check(zg[2 * k] == re[k] && zg[2 * k + 1] == im[k], "grid equals indexed", zg[2 * k], re[k]);
+        }
         check(bg_whipple_charpoly(1, 1, coef, &design, &v, a) == BG_OK, "charpoly rc", 0, 0);
         for (k = 0; k < 4; ++k) {
             /* residual of the characteristic polynomial, relative to the sum of term sizes */
@@ -91,7 +97,7 @@ int main(void)
 
     /* bad arguments get error codes, and a good call afterwards still works */
     {
-        double bad[BG_WHIPPLE_N_PARAMETERS], out[16], v = 1.0, re[4], im[4];
+        double bad[BG_WHIPPLE_N_PARAMETERS], out[16], v = 1.0, z[8];
         int64_t design = 1;
         for (k = 0; k < BG_WHIPPLE_N_PARAMETERS; ++k) bad[k] = p[k];
         bad[5] = NAN;
@@ -99,11 +105,15 @@ int main(void)
         check(bg_whipple_canonical(-1, p, out) == BG_ERR_SIZE, "negative count", 0, 0);
         check(bg_whipple_canonical(1, NULL, out) == BG_ERR_NULL, "NULL parameters", 0, 0);
         check(bg_whipple_canonical(0, NULL, NULL) == BG_OK, "empty batch", 0, 0);
-        check(bg_whipple_eigenvalues(1, 1, coef, &design, &v, re, im) == BG_ERR_INDEX,
+        check(bg_whipple_eigenvalues(1, 1, coef, &design, &v, z) == BG_ERR_INDEX,
               "design index out of range", 0, 0);
+        check(bg_whipple_eigenvalues_grid(1, coef, 1, &v, 1, 1, z) == BG_ERR_INDEX,
+              "grid window out of range", 0, 0);
+        check(bg_whipple_eigenvalues_grid(1, coef, 1, &v, 0, -1, z) == BG_ERR_SIZE,
+              "negative grid count", 0, 0);
         design = 0;
         v = INFINITY;
-        check(bg_whipple_eigenvalues(1, 1, coef, &design, &v, re, im) == BG_ERR_NONFINITE,
+        check(bg_whipple_eigenvalues(1, 1, coef, &design, &v, z) == BG_ERR_NONFINITE,
               "infinite speed", 0, 0);
         check(bg_whipple_canonical(1, p, out) == BG_OK && out[0] == can[0], "good call after errors",
               out[0], can[0]);

@@ -1,0 +1,57 @@
+"""Chunked, multi-threaded execution of batch kernels.
+
+The C kernels run without the GIL (ctypes releases it), so a large batch is split into chunks
+run on a shared thread pool. ``BIKEGEN_NUM_THREADS`` sets the number of threads (default: the
+number of CPUs); batches below ``MIN_CHUNK`` points per thread run on the calling thread.
+Chunks also bound the temporaries of the general (non-grid) path.
+"""
+
+import concurrent.futures
+import os
+import threading
+
+MIN_CHUNK = 1 << 15
+_POOL = None
+_POOL_SIZE = 0
+_LOCK = threading.Lock()
+
+
+def num_threads():
+    """Threads used for large batches: ``BIKEGEN_NUM_THREADS`` or the CPU count."""
+    text = os.environ.get("BIKEGEN_NUM_THREADS", "").strip()
+    if text:
+        try:
+            n = int(text)
+        except ValueError:
+            raise ValueError(f"BIKEGEN_NUM_THREADS must be a positive integer, got {text!r}") from None
+        if n < 1:
+            raise ValueError(f"BIKEGEN_NUM_THREADS must be a positive integer, got {text!r}")
+        return n
+    return os.cpu_count() or 1
+
+
+def _pool(n):
+    global _POOL, _POOL_SIZE
+    with _LOCK:
+        if _POOL is None or _POOL_SIZE != n:
+            if _POOL is not None:
+                _POOL.shutdown(wait=False)
+            _POOL = concurrent.futures.ThreadPoolExecutor(max_workers=n,
+                                                          thread_name_prefix="bikegen")
+            _POOL_SIZE = n
+        return _POOL
+
+
+def run(total, fn, max_chunk=1 << 20):
+    """Call ``fn(start, stop)`` over [0, total) in chunks, on several threads when large."""
+    if total <= 0:
+        return
+    n = num_threads()
+    if n == 1 or total < 2 * MIN_CHUNK:
+        for start in range(0, total, max_chunk):
+            fn(start, min(start + max_chunk, total))
+        return
+    chunk = min(max_chunk, max(MIN_CHUNK, -(-total // (4 * n))))
+    futures = [_pool(n).submit(fn, s, min(s + chunk, total)) for s in range(0, total, chunk)]
+    for f in futures:
+        f.result()
