@@ -8,7 +8,7 @@ CSTRICT := -std=c99 -Wall -Wextra -Werror -pedantic
 GEN_C  := generated/c/bikegen_whipple.c generated/c/bikegen_whipple.h
 BUILD  := build/c
 
-.PHONY: all derive derive-check test test-c test-py demo bench clean lib
+.PHONY: all derive derive-check test test-c test-py demo bench clean lib sanitize
 
 all: test
 
@@ -22,9 +22,16 @@ $(STAMP): pyproject.toml setup.py
 lib: $(STAMP)
 	$(PY) setup.py -q build_ext --inplace
 
-derive: $(STAMP)
+# derive re-runs only when a derivation module, a template or the toolchain pins changed
+DERIVE_INPUTS := $(shell find derive templates -type f -not -path '*__pycache__*') pyproject.toml
+DERIVE_STAMP  := build/derive.stamp
+
+derive: $(DERIVE_STAMP)
+
+$(DERIVE_STAMP): $(STAMP) $(DERIVE_INPUTS)
 	$(PY) -m derive.codegen
 	$(MAKE) --no-print-directory lib
+	mkdir -p build && touch $@
 
 derive-check: $(STAMP)
 	$(PY) -m derive.codegen --check
@@ -44,8 +51,23 @@ test: test-c test-py
 demo: lib
 	$(PY) -m bikegen.demo --out out
 
-bench: lib
+BENCH_STAMP := $(VENV)/.bikegen-bench-installed
+$(BENCH_STAMP): $(STAMP)
+	$(PY) -m pip install -q -e '.[bench]'
+	touch $@
+
+bench: lib $(BENCH_STAMP)
 	$(PY) bench/run.py
+
+# the C tests under AddressSanitizer + UndefinedBehaviorSanitizer, and under valgrind memcheck
+SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g
+$(BUILD)/test_whipple_san: tests/c/test_whipple.c $(GEN_C)
+	mkdir -p $(BUILD)
+	$(CC) $(CSTRICT) -O1 $(SAN) -Igenerated/c -o $@ tests/c/test_whipple.c generated/c/bikegen_whipple.c -lm
+
+sanitize: $(STAMP) $(BUILD)/test_whipple_san $(BUILD)/test_whipple
+	$(PY) tests/c/reference_input.py | $(BUILD)/test_whipple_san
+	$(PY) tests/c/reference_input.py | valgrind -q --error-exitcode=3 --leak-check=full $(BUILD)/test_whipple
 
 clean:
 	rm -rf build out .pytest_cache
