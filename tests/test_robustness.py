@@ -1,0 +1,79 @@
+"""Robustness: concurrent calls, C error codes through the Python layer, no state kept between
+calls."""
+
+import concurrent.futures
+import ctypes
+import random
+
+import numpy as np
+import pytest
+
+from bicycles import random_bicycle, stack
+from bikegen import _clib
+from generated import whipple
+
+
+def test_eight_threads_match_serial():
+    """Batch kernels called from 8 Python threads at once give the serial results (the GIL is
+    released around C calls; the kernels keep no global state)."""
+    rng = random.Random(8)
+    batches = [stack([random_bicycle(rng) for _ in range(40)], (40, 1)) for _ in range(8)]
+    v = np.linspace(0, 10, 200)[None, :]
+    serial = [(whipple.eigenvalues(b, v), whipple.is_stable(b, v)) for b in batches]
+    with concurrent.futures.ThreadPoolExecutor(8) as pool:
+        for _ in range(3):
+            results = list(pool.map(lambda b: (whipple.eigenvalues(b, v), whipple.is_stable(b, v)),
+                                    batches))
+            for (e1, s1), (e2, s2) in zip(serial, results):
+                np.testing.assert_array_equal(e1, e2)
+                np.testing.assert_array_equal(s1, s2)
+
+
+def test_threaded_large_batch_equals_single_thread(monkeypatch):
+    rng = random.Random(9)
+    p = stack([random_bicycle(rng) for _ in range(300)], (300, 1))
+    v = np.linspace(0, 10, 400)[None, :]          # 120000 points: several chunks
+    monkeypatch.setenv("BIKEGEN_NUM_THREADS", "1")
+    one = whipple.eigenvalues(p, v)
+    monkeypatch.setenv("BIKEGEN_NUM_THREADS", "4")
+    many = whipple.eigenvalues(p, v)
+    np.testing.assert_array_equal(one, many)
+    monkeypatch.setenv("BIKEGEN_NUM_THREADS", "zero")
+    with pytest.raises(ValueError, match="BIKEGEN_NUM_THREADS"):
+        whipple.eigenvalues(p, v)
+
+
+def test_general_broadcast_path_equals_grid_path():
+    """Elementwise (design i with speed i) and transposed layouts take the index path; they
+    must give exactly what the grid path gives for the same points."""
+    rng = random.Random(10)
+    designs = [random_bicycle(rng) for _ in range(30)]
+    v = np.linspace(0, 10, 30)
+    grid = whipple.eigenvalues(stack(designs, (30, 1)), v[None, :])       # (30, 30, 4)
+    diag = whipple.eigenvalues(stack(designs), v)                           # (30, 4)
+    np.testing.assert_array_equal(diag, grid[np.arange(30), np.arange(30)])
+    trans = whipple.eigenvalues(stack(designs, (1, 30)), v[:, None])       # (30, 30, 4)
+    np.testing.assert_array_equal(trans, grid.transpose(1, 0, 2))
+
+
+def test_c_entry_points_return_error_codes():
+    """Direct C calls with bad arguments return codes (no crash) and the next call works."""
+    lib = _clib.load()
+    assert lib is not None
+    p = whipple.parameters(whipple.benchmark_parameters()).table
+    out = np.empty(16)
+    null = ctypes.POINTER(ctypes.c_double)()
+    assert lib.bg_whipple_canonical(1, null, _clib.ptr(out)) == 1
+    assert lib.bg_whipple_canonical(-3, _clib.ptr(p), _clib.ptr(out)) == 2
+    bad = p.copy()
+    bad[0, 5] = np.nan
+    assert lib.bg_whipple_canonical(1, _clib.ptr(bad), _clib.ptr(out)) == 3
+    coef = np.empty(11)
+    massless = p.copy()                     # no mass, no inertia: M = 0, det M = 0
+    for k, name in enumerate(whipple.PARAMETERS):
+        if name.startswith(("m", "I")):
+            massless[0, k] = 0.0
+    assert lib.bg_whipple_coefficients(1, _clib.ptr(massless), _clib.ptr(coef)) == 4
+    assert lib.bg_whipple_canonical(1, _clib.ptr(p), _clib.ptr(out)) == 0
+    M, *_ = whipple.canonical(whipple.benchmark_parameters())
+    assert out[0] == M[0, 0]
