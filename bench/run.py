@@ -104,7 +104,6 @@ def sweep(table, n_designs, n_speeds, quick):
         models = []
         for k in range(nd_bp):
             par = {name: float(np.ravel(designs[name])[k]) for name in whipple.PARAMETERS}
-            par["IRzz"], par["IFzz"] = par["IRxx"], par["IFxx"]
             par["v"] = 0.0
             models.append(Meijaard2007Model(Meijaard2007ParameterSet(par, True)))
 
@@ -141,7 +140,6 @@ def sweep(table, n_designs, n_speeds, quick):
     table.add(group3, "whipple.boundaries (closed form)", "per design",
               timeit(lambda: whipple.boundaries(P), repeat=5), n_designs, ref=t_scan)
     print(f"(time units: per point / per design; ratios: reference time / this time)")
-    del t_cf
 
 
 def memory(table, npts):
