@@ -31,6 +31,13 @@ def main(argv=None):
     plots.eigenvalues_vs_speed(speeds, eig, b, title="Benchmark bicycle: eigenvalues vs speed",
                                path=path)
     print(f"  figure: {path}")
+
+    from . import nonlinear
+    path = out / "benchmark_release.png"
+    nonlinear.release_figure(path)
+    print("Nonlinear model: released with a roll-rate perturbation at 5 m/s (self-stable) and "
+          "3 m/s (weave unstable)")
+    print(f"  figure: {path}")
     return 0
 
 
