@@ -65,9 +65,33 @@ $(BUILD)/test_whipple_san: tests/c/test_whipple.c $(GEN_C)
 	mkdir -p $(BUILD)
 	$(CC) $(CSTRICT) -O1 $(SAN) -Igenerated/c -o $@ tests/c/test_whipple.c generated/c/bikegen_whipple.c -lm
 
-sanitize: $(STAMP) $(BUILD)/test_whipple_san $(BUILD)/test_whipple
+$(BUILD)/test_whipple_nonlinear_san: tests/c/test_whipple_nonlinear.c generated/c/bikegen_whipple_nonlinear.c
+	mkdir -p $(BUILD)
+	$(CC) $(CSTRICT) -O1 $(SAN) -Igenerated/c -o $@ tests/c/test_whipple_nonlinear.c generated/c/bikegen_whipple_nonlinear.c -lm
+
+sanitize: $(STAMP) $(BUILD)/test_whipple_san $(BUILD)/test_whipple $(BUILD)/test_whipple_nonlinear_san $(BUILD)/test_whipple_nonlinear
 	$(PY) tests/c/reference_input.py | $(BUILD)/test_whipple_san
 	$(PY) tests/c/reference_input.py | valgrind -q --error-exitcode=3 --leak-check=full $(BUILD)/test_whipple
+	$(PY) tests/c/reference_input.py | $(BUILD)/test_whipple_nonlinear_san
+	$(PY) tests/c/reference_input.py | valgrind -q --error-exitcode=3 --leak-check=full $(BUILD)/test_whipple_nonlinear
 
 clean:
 	rm -rf build out .pytest_cache
+
+# nonlinear Whipple kernels: C test program, run by `make test-c`
+.PHONY: test-c-nonlinear
+test-c: test-c-nonlinear
+$(BUILD)/test_whipple_nonlinear: tests/c/test_whipple_nonlinear.c generated/c/bikegen_whipple_nonlinear.c generated/c/bikegen_whipple_nonlinear.h
+	mkdir -p $(BUILD)
+	$(CC) $(CSTRICT) -O2 -Igenerated/c -o $@ tests/c/test_whipple_nonlinear.c generated/c/bikegen_whipple_nonlinear.c -lm
+test-c-nonlinear: $(STAMP) $(BUILD)/test_whipple_nonlinear
+	$(PY) tests/c/reference_input.py | $(BUILD)/test_whipple_nonlinear
+
+# controller plant (Chidzonga & Eitelberg): C test program, run by `make test-c`
+.PHONY: test-c-plant
+test-c: test-c-plant
+$(BUILD)/test_plant: tests/c/test_plant.c generated/c/bikegen_plant.c generated/c/bikegen_plant.h
+	mkdir -p $(BUILD)
+	$(CC) $(CSTRICT) -O2 -Igenerated/c -o $@ tests/c/test_plant.c generated/c/bikegen_plant.c -lm
+test-c-plant: $(STAMP) $(BUILD)/test_plant
+	$(BUILD)/test_plant
