@@ -38,6 +38,13 @@ def main(argv=None):
     print("Nonlinear model: released with a roll-rate perturbation at 5 m/s (self-stable) and "
           "3 m/s (weave unstable)")
     print(f"  figure: {path}")
+
+    from . import rocking
+    path = out / "rocking.png"
+    result = rocking.rocking_figure(path)
+    print("Controller plant (Chidzonga & Eitelberg): rocking at zero speed, Sec. 4 loops")
+    print(f"  loses stability at a speed-reference amplitude of {result['instability']:.3f} m/s")
+    print(f"  figure: {path}")
     return 0
 
 

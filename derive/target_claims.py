@@ -1,7 +1,5 @@
 """Code-generation target: the claims ledger, generated/CLAIMS.md and generated/claims.json."""
 
-import json
-
 from . import claims as _claims
 from .progress import step
 
@@ -16,6 +14,5 @@ def files():
     return {
         "CLAIMS.md": ("claims/CLAIMS.md.j2", {"claims": rows, "counts": counts,
                                               "verdicts": _claims.VERDICTS}),
-        "claims.json": ("claims/claims.json.j2", {
-            "json_text": json.dumps(data, indent=1, sort_keys=True, ensure_ascii=False)}),
+        "claims.json": ("claims/claims.json.j2", {"data": data}),
     }

@@ -22,7 +22,7 @@ import importlib
 VERDICTS = ("holds", "typo", "wrong", "not-reproducible", "needs-assumption", "unverifiable")
 
 #: Checking modules, in ledger order.
-DOCUMENTS = ()
+DOCUMENTS = ("derive.claims.paper",)
 
 
 @dataclasses.dataclass

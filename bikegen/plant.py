@@ -1,0 +1,195 @@
+"""Run-time logic of the generated plant kernels (``generated/plant.py``): validation,
+broadcasting, and the choice between the compiled (C) and numpy backends. numpy only.
+
+The model is the controller plant of Chidzonga & Eitelberg (an inverted pendulum on a kinematic
+bicycle with steering and speed motors); see ``generated/plant.py`` for the equations.
+"""
+
+import ctypes
+import math
+
+import numpy as np
+
+from . import _clib
+from . import params as _params
+
+#: Messages of the BG_PLANT_* error codes (generated/c/bikegen_plant.h).
+ERRORS = {
+    1: "a required pointer is NULL",
+    2: "a count is negative, or the number of parameter sets is neither 1 nor n",
+    3: "an input is NaN or infinite",
+    4: "input outside the model's domain (a parameter, |phi| >= pi/2, dt <= 0) or a "
+       "non-finite result",
+}
+
+N_STATE, N_INPUT = 4, 2
+STATE_NAMES = ("theta", "theta_d", "phi", "v_r")
+INPUT_NAMES = ("v_m1", "v_m2")
+
+_d = ctypes.POINTER(ctypes.c_double)
+_i64 = ctypes.c_int64
+SIGNATURES = {
+    "f": [_i64, _d, _d, _i64, _d, _d],
+    "jacobians": [_i64, _d, _d, _i64, _d, _d, _d],
+    "rk4_step": [_i64, _d, _d, _i64, _d, ctypes.c_double, _d],
+}
+
+
+def checks(a):
+    """Physical checks of a parameter set (each error names the parameter)."""
+    _params.check_positive(a, ("M", "b", "l", "J", "tau1", "tau2"))
+    _params.check_positive(a, ("a", "g"), strict=False)
+
+
+def _as_vectors(name, value, size):
+    arr = _params.as_speeds(value, name)
+    if arr.ndim == 0 or arr.shape[-1] != size:
+        raise ValueError(f"{name!r}: expected an array of shape (..., {size}), got shape "
+                         f"{arr.shape}")
+    return arr
+
+
+def _check_steer(X):
+    bad = ~(np.abs(X[:, 2]) < math.pi / 2)
+    if bad.any():
+        i = int(np.argmax(bad))
+        raise ValueError(f"'x': steering angle phi = x[..., 2] = {X[i, 2]!r} outside "
+                         f"(-pi/2, pi/2) (point {i} of the flattened batch)")
+
+
+class PlantModel:
+    """Kernels of the plant; ``generated/plant.py`` holds the public API and the docs."""
+
+    def __init__(self, prefix, names, numpy_f, numpy_jacobians, numpy_rk4):
+        self.prefix = prefix
+        self.names = tuple(names)
+        self._np = {"f": numpy_f, "jacobians": numpy_jacobians, "rk4_step": numpy_rk4}
+        self._c_fns = {}
+
+    # -- backends --------------------------------------------------------------------------
+    def backend(self, backend=None):
+        if backend is None:
+            return "c" if self._c("f") is not None else "numpy"
+        if backend not in ("c", "numpy"):
+            raise ValueError(f"backend must be 'c' or 'numpy', got {backend!r}")
+        if backend == "c" and self._c("f") is None:
+            raise RuntimeError(f"the C backend is not available: "
+                               f"{_clib.why_not() or 'the library has no plant kernels'}")
+        return backend
+
+    def _c(self, name):
+        if name not in self._c_fns:
+            fn = None
+            if _clib.load() is not None:
+                try:
+                    fn = _clib.function(f"{self.prefix}_{name}", SIGNATURES[name])
+                except AttributeError:      # a library built before the plant kernels existed
+                    fn = None
+            self._c_fns[name] = fn
+        return self._c_fns[name]
+
+    # -- validation and broadcasting -------------------------------------------------------
+    def validate(self, p):
+        return _params.validate(p, self.names, checks)
+
+    def _prepare(self, x, u, p):
+        P = self.validate(p)
+        x = _as_vectors("x", x, N_STATE)
+        u = _as_vectors("u", u, N_INPUT)
+        try:
+            shape = np.broadcast_shapes(x.shape[:-1], u.shape[:-1], P.shape)
+        except ValueError:
+            raise ValueError(f"x {x.shape}, u {u.shape} and parameters {P.shape} do not "
+                             f"broadcast (x is (..., 4), u is (..., 2))") from None
+        n = int(np.prod(shape, dtype=np.int64))
+        X = np.ascontiguousarray(np.broadcast_to(x, shape + (N_STATE,)).reshape(n, N_STATE))
+        U = np.ascontiguousarray(np.broadcast_to(u, shape + (N_INPUT,)).reshape(n, N_INPUT))
+        if P.table.shape[0] == 1:
+            table = P.table
+        else:
+            table = np.ascontiguousarray(np.broadcast_to(
+                P.table.reshape(P.shape + (len(self.names),)),
+                shape + (len(self.names),)).reshape(n, len(self.names)))
+        _check_steer(X)
+        return X, U, table, shape
+
+    @staticmethod
+    def _check(rc, name):
+        if rc != 0:
+            raise ValueError(f"{name}: {ERRORS.get(rc, f'error code {rc}')}")
+
+    @staticmethod
+    def _stack(cols, n):
+        return np.stack([np.broadcast_to(np.asarray(c, dtype=np.float64), (n,)) for c in cols],
+                        axis=-1)
+
+    @staticmethod
+    def _finite(out, name):
+        if not np.isfinite(out).all():
+            raise ValueError(f"{name}: {ERRORS[4]}")
+
+    # -- kernels ---------------------------------------------------------------------------
+    def f(self, x, u, p, backend=None):
+        backend = self.backend(backend)
+        X, U, T, shape = self._prepare(x, u, p)
+        n = X.shape[0]
+        if backend == "c":
+            out = np.empty((n, N_STATE))
+            if n:
+                self._check(self._c("f")(n, _clib.ptr(X), _clib.ptr(U), T.shape[0],
+                                         _clib.ptr(T), _clib.ptr(out)), "f")
+        else:
+            out = self._stack(self._np["f"](X.T, U.T, T.T), n)
+            self._finite(out, "f")
+        return out.reshape(shape + (N_STATE,))
+
+    def jacobians(self, x, u, p, backend=None):
+        backend = self.backend(backend)
+        X, U, T, shape = self._prepare(x, u, p)
+        n = X.shape[0]
+        if backend == "c":
+            A = np.empty((n, 16))
+            B = np.empty((n, 8))
+            if n:
+                self._check(self._c("jacobians")(n, _clib.ptr(X), _clib.ptr(U), T.shape[0],
+                                                 _clib.ptr(T), _clib.ptr(A), _clib.ptr(B)),
+                            "jacobians")
+        else:
+            a, b = self._np["jacobians"](X.T, U.T, T.T)
+            A, B = self._stack(a, n), self._stack(b, n)
+            self._finite(A, "jacobians")
+            self._finite(B, "jacobians")
+        return A.reshape(shape + (4, 4)), B.reshape(shape + (4, 2))
+
+    def rk4_step(self, x, u, p, dt, backend=None):
+        backend = self.backend(backend)
+        dt = float(_params.as_speeds(dt, "dt"))
+        if not dt > 0:
+            raise ValueError(f"'dt': the step must be positive, got {dt!r}")
+        X, U, T, shape = self._prepare(x, u, p)
+        n = X.shape[0]
+        if backend == "c":
+            out = np.empty((n, N_STATE))
+            if n:
+                self._check(self._c("rk4_step")(n, _clib.ptr(X), _clib.ptr(U), T.shape[0],
+                                                _clib.ptr(T), dt, _clib.ptr(out)), "rk4_step")
+        else:
+            out = self._stack(self._np["rk4_step"](X.T, U.T, T.T, dt), n)
+            self._finite(out, "rk4_step")
+        return out.reshape(shape + (N_STATE,))
+
+    def statespace(self, x_e, u_e, p, outputs="state", backend=None):
+        import control
+        A, B = self.jacobians(x_e, u_e, p, backend)
+        if A.shape != (4, 4):
+            raise ValueError("statespace: x_e, u_e and p must describe one operating point, "
+                             f"got a batch of shape {A.shape[:-2]}")
+        if outputs == "state":
+            C, names = np.eye(4), list(STATE_NAMES)
+        elif outputs == "theta":
+            C, names = np.array([[1.0, 0.0, 0.0, 0.0]]), ["theta"]
+        else:
+            raise ValueError(f"outputs must be 'state' or 'theta', got {outputs!r}")
+        D = np.zeros((C.shape[0], 2))
+        return control.ss(A, B, C, D, states=list(STATE_NAMES), inputs=list(INPUT_NAMES),
+                          outputs=names, name="bicycle_plant")

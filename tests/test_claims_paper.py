@@ -1,0 +1,295 @@
+"""Every verdict of the Chidzonga & Eitelberg claims (derive.claims.paper) asserted, each next to
+an independent re-check: a second derivation (Lagrange's equations), the generated kernels,
+python-control, or a simulation on the generated plant."""
+
+import json
+import math
+import pathlib
+
+import numpy as np
+import pytest
+
+sp = pytest.importorskip("sympy")
+control = pytest.importorskip("control")
+
+from derive import plant as model  # noqa: E402
+from derive.claims import paper  # noqa: E402
+from derive.references import chidzonga_eitelberg as R  # noqa: E402
+from generated import plant  # noqa: E402
+from bikegen import rocking  # noqa: E402
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+REQUIRED = ([f"paper:({i})" for i in range(1, 28) if i != 9] + ["paper:(9a)", "paper:(9b)"]
+            + ["paper:A.a3", "paper:A.a4", "paper:A.matrix", "paper:A.transfer-function",
+               "paper:A.z1", "paper:A.z2", "paper:omega0", "paper:b2",
+               "paper:stability-condition", "paper:k", "paper:crossover", "paper:dipole",
+               "paper:fig8-small", "paper:fig8-large", "paper:sec5-stable"])
+
+
+@pytest.fixture(scope="module")
+def ledger():
+    return {c.id: c for c in paper.claims()}
+
+
+def verdicts(ledger, **want):
+    got = {k: ledger[k].verdict for k in want}
+    assert got == want
+
+
+def nominal():
+    return plant.nominal_parameters()
+
+
+def test_ids_sources_and_tests(ledger):
+    ids = list(ledger)
+    assert set(REQUIRED) <= set(ids)
+    assert "paper:(9)" not in ids
+    assert all(i.startswith("paper:") for i in ids)
+    here = globals()
+    for c in ledger.values():
+        assert c.source == paper.SOURCE
+        path, name = c.test.split("::")
+        assert path == "tests/test_claims_paper.py" and callable(here.get(name)), c.id
+        assert (c.verdict == "holds") == (c.correct == ""), c.id
+
+
+def test_kinematics(ledger):
+    verdicts(ledger, **{"paper:(1)": "typo", "paper:(2)": "holds", "paper:(3)": "holds",
+                        "paper:(4)": "holds", "paper:(5)": "holds", "paper:(6)": "holds"})
+    # numeric re-check of (4): the front contact b ahead moves along psi + phi
+    psi, phi, v = 0.3, 0.4, -0.7
+    b = 1.2
+    rate = v / b * math.tan(phi)
+    vf = np.array([v * math.cos(psi) - b * math.sin(psi) * rate,
+                   v * math.cos(psi) * 0 + v * math.sin(psi) + b * math.cos(psi) * rate])
+    assert abs(vf[0] * math.sin(psi + phi) - vf[1] * math.cos(psi + phi)) < 1e-15
+    # (1): a backward speed (v < 0, as rocking uses) is not a modulus
+    assert v < 0 <= math.hypot(v * math.cos(psi), v * math.sin(psi))
+
+
+def test_tilt_model(ledger):
+    verdicts(ledger, **{"paper:(7)": "needs-assumption", "paper:small-angle": "typo"})
+    # independent derivation: Lagrange's equation for theta of the point mass on the
+    # prescribed yawing ground line (positions in N, no reference frames)
+    t = sp.Symbol("t")
+    th, psi, v = (sp.Function(n)(t) for n in ("theta", "psi", "v"))
+    X, Y = sp.Function("X")(t), sp.Function("Y")(t)
+    M, a, l, g = model.M, model.a, model.l, model.g
+    pos = sp.Matrix([X + a * sp.cos(psi) + l * sp.sin(th) * sp.sin(psi),
+                     Y + a * sp.sin(psi) - l * sp.sin(th) * sp.cos(psi), l * sp.cos(th)])
+    vel = pos.diff(t).subs({X.diff(t): v * sp.cos(psi), Y.diff(t): v * sp.sin(psi)})
+    L = M / 2 * (vel.T * vel)[0] - M * g * pos[2]
+    eq = sp.diff(L.diff(th.diff(t)), t) - L.diff(th)
+    eq = eq.subs({X.diff(t, 2): sp.diff(v * sp.cos(psi), t),
+                  Y.diff(t, 2): sp.diff(v * sp.sin(psi), t)})
+    thdd = sp.solve(eq, th.diff(t, 2))[0]
+    res = model.tilt_equation()
+    S = res["symbols"]
+    mech = res["theta_dd"].subs({S["Ixx"]: 0, S["Iyy"]: 0, S["Izz"]: 0}).subs(
+        {S["theta"]: th, S["psi"]: psi, S["v_r"]: v})
+    assert sp.simplify(thdd - mech) == 0
+    # the dropped term, exactly: (M l^2 + Iyy - Izz)/J psi'^2 sin cos
+    yaw = model.v_r * sp.tan(model.phi) / model.b
+    assert sp.simplify(res["dropped"] - (M * l**2 + S["Iyy"] - S["Izz"]) / model.J * yaw**2
+                       * sp.sin(model.theta) * sp.cos(model.theta)) == 0
+    assert 0 < abs(paper.tilt_check()["ratio_at_fig8"]) < 0.01
+
+
+def test_state_model(ledger):
+    verdicts(ledger, **{"paper:(8)": "holds", "paper:(9a)": "holds", "paper:(9b)": "typo",
+                        "paper:(10)": "holds"})
+    p = nominal()
+    x = np.array([0.1, -0.2, 0.5, 0.3])
+    u = np.array([3.0, 0.5])
+    f = plant.f(x, u, p)
+    x3d = (p["c1"] * u[0] - x[2]) / p["tau1"]
+    x4d = (p["c2"] * u[1] - x[3]) / p["tau2"]
+    w2, mu = p["M"] * p["g"] * p["l"] / p["J"], p["a"] / (p["b"] * p["g"])
+
+    def f2(div):
+        return w2 * math.sin(x[0]) + mu * w2 * (x[3]**2 / p["a"] * math.tan(x[2])
+                                               + x[3] / div * x3d
+                                               + math.tan(x[2]) * x4d) * math.cos(x[0])
+    assert abs(f2(math.cos(x[2])**2) - f[1]) < 1e-12          # the corrected (9b)
+    assert abs(f2(p["c2"]**2) - f[1]) > 0.1                   # as printed
+    np.testing.assert_allclose(f[[0, 2, 3]], [x[1], x3d, x4d], rtol=1e-15)
+    # (10): at the tilt it gives, f = 0 for constant phi and v_r
+    phi_e, v_e = 0.4, 2.0
+    th_e = -math.atan(v_e**2 * math.tan(phi_e) / (p["b"] * p["g"]))
+    f_e = plant.f(np.array([th_e, 0, phi_e, v_e]), np.array([phi_e / p["c1"], v_e / p["c2"]]), p)
+    np.testing.assert_allclose(f_e, 0, atol=1e-14)
+
+
+def test_linearization(ledger):
+    verdicts(ledger, **{"paper:(11)": "holds", "paper:(12)": "typo", "paper:(13)": "holds",
+                        "paper:(14)": "holds", "paper:(15)": "holds", "paper:A.a3": "holds",
+                        "paper:A.a4": "holds", "paper:A.matrix": "typo",
+                        "paper:rocking-equilibrium": "holds"})
+    # the printed coefficients, numerically, against the kernels' AD Jacobians
+    p = nominal()
+    phi_e, v_e = 0.4, 0.3
+    th_e = -math.atan(v_e**2 * math.tan(phi_e) / (p["b"] * p["g"]))
+    A, B = plant.jacobians(np.array([th_e, 0, phi_e, v_e]),
+                           np.array([phi_e / p["c1"], v_e / p["c2"]]), p)
+    w2, mu = p["M"] * p["g"] * p["l"] / p["J"], p["a"] / (p["b"] * p["g"])
+    a1 = w2 * (math.cos(th_e) - mu * v_e**2 / p["a"] * math.tan(phi_e) * math.sin(th_e))
+    a3 = mu * w2 * (v_e**2 / p["a"] - v_e / p["tau1"]) * math.cos(th_e) / math.cos(phi_e)**2
+    a4 = mu * w2 * (2 * v_e / p["a"] - 1 / p["tau2"]) * math.tan(phi_e) * math.cos(th_e)
+    b1p = mu * w2 * v_e / math.cos(phi_e)**2 * p["c1"] / p["tau1"] * math.cos(th_e)
+    b2p = mu * w2 * p["c2"] / p["tau2"] * math.cos(th_e) * math.tan(phi_e)
+    np.testing.assert_allclose(A[1], [a1, 0, a3, a4], rtol=1e-12)
+    np.testing.assert_allclose(B[1], [b1p, b2p], rtol=1e-12)
+    assert A[2, 2] == -1 / p["tau1"] and A[3, 3] == -1 / p["tau2"]   # not swapped
+    assert np.max(np.linalg.eigvals(A).real) > 3.0                     # unstable tilt
+
+
+def test_transfer_functions(ledger):
+    verdicts(ledger, **{"paper:(16)": "holds", "paper:zeros-vanish": "holds",
+                        "paper:A.transfer-function": "holds", "paper:A.z1": "holds",
+                        "paper:A.z2": "holds"})
+    # zeros of theta/v_m1 and theta/v_m2 from python-control at v_re = 0.3: -v/a, -2v/a
+    p = nominal()
+    phi_e, v_e = 0.4, 0.3
+    th_e = -math.atan(v_e**2 * math.tan(phi_e) / (p["b"] * p["g"]))
+    ss = plant.statespace(np.array([th_e, 0, phi_e, v_e]),
+                          np.array([phi_e / p["c1"], v_e / p["c2"]]), p, outputs="theta")
+    z1 = control.ss2tf(ss[0, 0]).zeros()    # besides the other motor's pole (cancelled)
+    z2 = control.ss2tf(ss[0, 1]).zeros()
+    assert np.min(np.abs(z1 + v_e / p["a"])) < 1e-8 and np.min(np.abs(z1 - v_e / p["a"])) > 0.1
+    assert np.min(np.abs(z2 + 2 * v_e / p["a"])) < 1e-8
+    assert np.min(np.abs(z2 - 2 * v_e / p["a"])) > 0.1
+
+
+def test_loop_algebra(ledger):
+    verdicts(ledger, **{"paper:(17)": "holds", "paper:(18)": "holds", "paper:(19)": "holds"})
+    s = control.tf("s")
+    Lv, L2 = 2 / (s + 1), 3 / (s - 2)
+    lhs = (1 + L2) * (1 + Lv / (1 + L2))
+    rhs = 1 + Lv + L2
+    for w in (0.3, 1.0, 7.0):
+        assert abs(lhs(1j * w) - rhs(1j * w)) < 1e-12
+
+
+def test_omega0_and_b2(ledger):
+    verdicts(ledger, **{"paper:omega0": "needs-assumption", "paper:b2": "wrong"})
+    p = nominal()
+    A, B = plant.jacobians(np.array([0, 0, math.pi / 4, 0]),
+                           np.array([math.pi / 4 / p["c1"], 0]), p)
+    omega0 = math.sqrt(A[1, 0])
+    b2 = B[1, 1] * p["tau2"] / p["c2"]
+    assert abs(omega0 - 3.1321) < 1e-4 and round(omega0) == 3
+    assert abs(b2 - 0.5 / 1.2) < 1e-12 and abs(b2 / omega0**2 - 0.5 / (1.2 * 9.81)) < 1e-12
+    # the verdict on omega0 depends on J: rounds to 3 for J in [60.1, 117.7) only
+    for J, rounds in ((50.0, False), (75.0, True), (110.0, True), (130.0, False)):
+        A, _ = plant.jacobians(np.zeros(4), np.zeros(2), dict(p, J=J))
+        assert (round(math.sqrt(A[1, 0])) == 3) == rounds
+    lo, hi = paper.omega0_J_range()
+    assert abs(lo - 60.06) < 0.01 and abs(hi - 117.72) < 0.01
+
+
+def test_design_numbers(ledger):
+    verdicts(ledger, **{"paper:(20)": "wrong", "paper:(21)": "holds",
+                        "paper:stability-condition": "typo", "paper:k": "wrong",
+                        "paper:(22)": "holds", "paper:(23)": "holds", "paper:(24)": "holds",
+                        "paper:crossover": "holds"})
+    s = control.tf("s")
+    c2 = 0.7
+    # 1 + L_2theta with (21): stable iff 0.15 k c2 > 1, not 0.015 k c2 > 1
+    for kc2, stable in ((1 / 0.015 * 0.5, True), (1 / 0.15 * 0.9, False),
+                        (1 / 0.15 * 1.1, True)):
+        L = -0.15 * kc2 / (1 - s / 3)
+        pole = control.feedback(L, 1).poles()
+        assert (pole.real < 0).all() == stable
+    assert 0.015 * 1 / 0.15 * 1.1 < 1               # (stable case that violates the printed rule)
+    assert abs(3 / (0.15 * c2) - 28.571428) < 1e-5
+    # crossover of (23)
+    Lsv = (1 - s / 3) / s
+    w = np.geomspace(0.1, 10, 20001)
+    mag = np.abs(Lsv(1j * w))
+    wc = w[np.argmin(np.abs(mag - 1))]
+    assert abs(wc - 3 / math.sqrt(8)) < 1e-3 and wc < 1.5
+    # (20): the model's coefficient at phi_e = pi/4
+    p = nominal()
+    ss = plant.statespace(np.array([0, 0, math.pi / 4, 0]),
+                          np.array([math.pi / 4 / p["c1"], 0]), p, outputs="theta")
+    # theta / v_r = P_2theta: remove the motor c2/(tau2 s + 1)
+    G = control.ss2tf(ss[0, 1]) * (p["tau2"] * s + 1) / p["c2"]
+    coef = (G(1e-4j) / 1e-4j).real
+    assert abs(coef - (-0.5 / (1.2 * 9.81))) < 1e-6 and abs(coef + 0.05) > 0.007
+
+
+def test_sec4_closed_loop_poles(ledger):
+    verdicts(ledger, **{"paper:sec4-closed-loop": "needs-assumption"})
+    poles = np.sort_complex(rocking.rocking_closed_loop(nominal()).poles())
+    np.testing.assert_allclose(poles, paper.rocking_poles(), atol=1e-9)
+    assert np.min(np.abs(poles)) < 1e-9                 # the hidden mode at s = 0
+    rest = poles[np.abs(poles) > 1e-9]
+    assert (rest.real < -2.0).all()
+    # the design depends on a fast speed motor: with tau2 = 0.4 s the loop is unstable
+    slow = rocking.rocking_closed_loop(dict(nominal(), tau2=0.4)).poles()
+    assert np.max(slow.real) > 0.1
+
+
+def test_fig8_claims(ledger):
+    verdicts(ledger, **{"paper:fig8-small": "needs-assumption", "paper:fig8-large": "holds"})
+    res = rocking.simulate_rocking(np.array([0.05, 0.0999, 0.4, 1.0]), nominal(), record=False)
+    assert res["stable"].tolist() == [True, True, False, False]
+    assert res["peak"][0] < 0.01                         # |theta| < 0.6 deg at A = 0.05
+    # the loss of stability with the generated kernels, against the ledger's CasADi run
+    a_gen = rocking.instability_amplitude(nominal(), tol=1e-3)
+    assert abs(a_gen - 0.1264) < 2e-3 and abs(a_gen - paper.instability_amplitude()) < 2e-3
+    # the dependence on the choices: slower motor or longer reference period
+    sweep = paper.fig8_sweep()
+    assert sweep[("tau2", 0.2)][0] is False and sweep[("half_period", 20.0)][0] is False
+    assert sweep[("half_period", 10.0)][0] is True and sweep[("tau2", 0.1)][0] is True
+    assert not any(v[1] for v in sweep.values())
+    slow = rocking.simulate_rocking(np.array([0.0999]), dict(nominal(), tau2=0.2), record=False)
+    assert not slow["stable"][0]
+
+
+def test_sec5_equations(ledger):
+    verdicts(ledger, **{"paper:(25)": "needs-assumption", "paper:(26)": "wrong",
+                        "paper:(27)": "holds", "paper:dipole": "typo"})
+    # DC gain of theta/u3 at v = 3 from the kernels: theta/phi = -v^2/(b g) (u3 = v phi)
+    p = nominal()
+    v = 3.0
+    ss = plant.statespace(np.array([0, 0, 0, v]), np.array([0, v / p["c2"]]), p,
+                          outputs="theta")
+    dc = control.dcgain(ss[0, 0]) / p["c1"] / v
+    assert abs(dc - (-v / (p["b"] * p["g"]))) < 1e-12
+    assert abs(dc - v / 9) > 0.5                         # printed (26): +v/9
+    z = control.ss2tf(ss[0, 0]).zeros()
+    assert np.min(np.abs(z + v / p["a"])) < 1e-8 and np.min(np.abs(z - v / p["a"])) > 1  # -v/a
+
+
+def test_sec5_stability(ledger):
+    verdicts(ledger, **{"paper:sec5-stable": "not-reproducible", "paper:sec5-negative": "holds"})
+    p = nominal()
+    b_g_k = p["b"] * p["g"] / 2.3
+    assert abs(b_g_k - 5.1183) < 1e-4
+    assert rocking.sec5_margin(0.98 * b_g_k, p) > 0 > rocking.sec5_margin(1.02 * b_g_k, p)
+    (lo, hi), = paper.sec5_speeds()
+    assert abs(lo - b_g_k) < 1e-4 and 60 < hi < 100
+    res = rocking.simulate_sec5(np.array([-3.0, 1.0, 3.0, 7.0, 15.0]), p)
+    assert res["stable"].tolist() == [False, False, False, True, True]
+    # the lower limit does not depend on tau1
+    for tau1 in (0.01, 0.1):
+        q = dict(p, tau1=tau1)
+        assert rocking.sec5_margin(0.98 * b_g_k, q) > 0 > rocking.sec5_margin(1.02 * b_g_k, q)
+
+
+def test_generated_ledger_matches():
+    path = ROOT / "generated" / "claims.json"
+    rows = [c for c in json.loads(path.read_text())["claims"] if c["id"].startswith("paper:")]
+    ours = {c.id: c.verdict for c in paper.claims()}
+    assert {c["id"]: c["verdict"] for c in rows} == ours
+
+
+def test_transcription_is_as_printed():
+    """Spot checks that the reference module keeps the misprints."""
+    f2 = R.eq9b()["f"][1]
+    assert f2.has(R.c2) and not f2.has(sp.cos(R.x3))
+    Jx, _ = R.eq12()
+    assert Jx.shape == (3, 4) and Jx[1, 2] == -1 / model.tau2
+    assert R.STABILITY_CONDITION == sp.Rational(15, 1000) * R.k * model.c2
+    assert R.eq26().subs({model.v_r: 9, R.s: 0}) == 1
