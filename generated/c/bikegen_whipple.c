@@ -9,83 +9,97 @@
  * bg_quartic_roots: fast, accurate roots of a real quartic polynomial.
  *
  * Plain C99, self-contained (only <math.h>), no allocation, no global mutable
- * state; every symbol is static and prefixed bg_.  Pasted verbatim into
- * generated C files.
+ * state; every symbol is static and prefixed bg_.  Meant to be pasted
+ * verbatim into generated C files.
+ *
+ *   static int bg_quartic_roots(const double a[5], double re[4], double im[4]);
+ *
+ *   Roots of a[0] s^4 + a[1] s^3 + a[2] s^2 + a[3] s + a[4].
+ *   Returns 0 on success, with re[], im[] sorted by real part ascending, ties
+ *   by imaginary part ascending.  Returns 1 if a[0] == 0, 2 if a coefficient
+ *   is not finite, 3 if a root's magnitude would exceed DBL_MAX (possible only
+ *   when coefficient ratios are near the overflow threshold); on any nonzero
+ *   return all eight outputs are NaN.
+ *
+ * Guarantees (measured with a test harness against mpmath on ~1e5
+ * polynomials of many kinds, plus ~1e7 fuzzed ones)
+ *  - Complex-conjugate pairs have bit-identical real parts and exactly
+ *    opposite imaginary parts; real roots have imaginary part exactly +0.0.
+ *  - Well-separated roots: error of each root <~ 10 eps x its condition
+ *    number; relative error ~1e-15 for well-conditioned roots, including
+ *    roots tiny or huge compared with the others (the relative accuracy of
+ *    small roots is kept, unlike companion-matrix eigenvalues).
+ *  - Multiple / near-multiple roots (intrinsically ill-conditioned): small
+ *    backward error, |p(z)| / sum_i |a_i| |z|^(4-i) <~ 2e-14 (typically
+ *    ~1e-15).
+ *  - Never NaN/inf for finite input with a[0] != 0 (except code 3 above).
+ *    a[4] == 0 gives an exact zero root; a[1] == a[3] == 0 gives roots in
+ *    exact {z, -z} sets (the v = 0 structure of a bicycle).
+ *  - Results are exactly invariant under scaling all coefficients by a power
+ *    of two, and scale exactly when the variable is scaled by a power of two.
+ *  - Limitation: if the root magnitudes of one polynomial span more than
+ *    ~1e100, coefficients of the normalised polynomial underflow and the
+ *    smallest roots lose accuracy (they may come out as 0; still finite).
  *
  * Method
- * ------
- * 1. Validation: all five coefficients must be finite and a[0] != 0.
- * 2. Normalisation (exact): divide by a[0] and substitute s = 2^k t, with the
- *    integer k chosen from the coefficient exponents so that the monic
- *    polynomial t^4 + A t^3 + B t^2 + C t + D has |A|,|B|,|C|,|D| < 1 and at
- *    least one of |A|,|B|^(1/2),|C|^(1/3),|D|^(1/4) >= 1/64.  Scaling by a
- *    power of two is exact, so the results are exactly invariant under
- *    power-of-two scalings of the coefficients or of the variable, and all
- *    thresholds below are absolute numbers of order one.
- * 3. Exact structure is kept exactly:
- *      D == 0          -> root 0 exactly, remaining cubic (C == 0: a second 0
- *                         and a quadratic).  The cubic is split as
- *                         (t - rho)(t^2 + e1 t + e0), rho its largest real
- *                         root, refined by Newton on (rho, e1, e0).
- *      A == C == 0     -> biquadratic (the v = 0 case of the bicycle): roots
- *                         come out as exact +-x / +-conj(x) sets.
- * 4. General case: factor into two real quadratics
- *        (t^2 + al1 t + be1)(t^2 + al2 t + be2)
- *    by Ferrari's method on the non-depressed quartic: phi = be1 + be2 is the
- *    largest real root of the resolvent cubic
- *        phi^3 - B phi^2 + (AC - 4D) phi + (4BD - A^2 D - C^2) = 0,
- *    which always yields a real factorisation (it is the only real one when
- *    there are complex roots; with four real roots it pairs roots so that the
- *    two pairs' sums are farthest apart).  The cubic is solved in closed form
- *    (Cardano with cancellation-free cube root, or the trigonometric form)
- *    and polished by one guarded Newton step.  The factor coefficients use
- *    m^2 = A^2/4 - B + phi, n^2 = phi^2/4 - D, mn = (A phi - 2C)/4, taking m
- *    or n from its square, whichever is better conditioned, and the smaller
- *    constant term as D / (larger one) so that be1*be2 = D holds closely.
- * 5. The four factor coefficients are refined by Newton's method on the
- *    coefficient-matching equations
- *        al1+al2 = A, be1+be2+al1*al2 = B, al1*be2+al2*be1 = C, be1*be2 = D
- *    (closed-form inverse of the 4x4 Jacobian, whose determinant is the
- *    resultant of the two quadratics), as in Strobach (2010) and Flocke
- *    (2015) / Orellana & De Michele (2020).  The residual is measured
- *    componentwise relative to the size of the terms in each equation; a step
- *    is kept only if it lowers that residual, so the iteration can never make
- *    the factorisation worse (this is what keeps near-multiple and exactly
- *    multiple roots well behaved when the Jacobian is singular).  Normally one
- *    step reaches rounding level.
- * 6. With four real roots, if the chosen pairing splits two close roots
- *    between the factors (small resultant) the roots are re-paired into the
- *    best-conditioned pairing and refined again.
- * 7. Each quadratic is solved without cancellation: real roots
- *    q = -(p + sign(p) sqrt(p^2 - 4c))/2 and c/q; complex roots -p/2 +- i w.
- * 8. Results are scaled back by 2^k (exact) and sorted by real part, ties by
- *    imaginary part.
- *
- * Guarantees (measured with a separate harness against mpmath, see the
- * project's notes):
- *  - well-separated roots: relative error of every root ~1e-15 (<= 1e-12);
- *  - near-multiple / multiple roots, where the roots are intrinsically
- *    ill-conditioned: small backward error, |p(z)| / sum|a_i||z|^i <~ 1e-15;
- *  - never NaN or inf for finite input with a[0] != 0, unless a root's
- *    magnitude exceeds DBL_MAX (possible only if coefficient ratios are near
- *    the overflow threshold): then the return code is 3 and NaN is written;
- *  - complex-conjugate pairs have bit-identical real parts and exactly
- *    opposite imaginary parts; real roots have imaginary part exactly +0.0.
+ *  1. Normalisation: a power of two 2^k is chosen from the coefficient
+ *     exponents and the polynomial is rewritten, with s = 2^k t, as the monic
+ *     t^4 + A t^3 + B t^2 + C t + D with |A|,|B|,|C|,|D| < 1 and at least one
+ *     of |A|, |B|^(1/2), |C|^(1/3), |D|^(1/4) above 1/64 (the scaling itself
+ *     is exact).  All thresholds below are absolute numbers of order one.
+ *  2. Exact structure is kept:
+ *       D == 0:      t = 0 is a root; the remaining cubic is split as
+ *                    (t - rho)(t^2 + e1 t + e0) (rho from the closed form,
+ *                    refined with (e1, e0) by Newton's method);
+ *       A == C == 0: biquadratic, solved as a quadratic in t^2.
+ *  3. Four roots clustered around -A/4 (spread below ~10% of the centre): the
+ *     depressed quartic y^4 + p y^2 + q y + r (t = y - A/4) is rescaled and
+ *     solved instead; rounding in p, q, r is a small backward error, whereas
+ *     factorising the undepressed quartic would be ill-conditioned.
+ *  4. General case: factorisation into two real quadratics
+ *         (t^2 + al1 t + be1)(t^2 + al2 t + be2)
+ *     by Ferrari's method on the undepressed quartic (no shift, so roots of
+ *     very different magnitude keep their relative accuracy): phi = be1 + be2
+ *     is the largest real root of the resolvent cubic
+ *         phi^3 - B phi^2 + (AC - 4D) phi + (4BD - A^2 D - C^2) = 0,
+ *     which always belongs to a real factorisation.  With
+ *         m^2 = A^2/4 - B + phi,  n^2 = phi^2/4 - D,  mn = (A phi - 2C)/4,
+ *     al = A/2 +- m, be = phi/2 +- n; m (or n) is taken from its square,
+ *     whichever is better conditioned, the other from mn, and the smaller be
+ *     as D / (larger be).  The cubic is solved in closed form without libm
+ *     transcendentals (Cardano with a cancellation-free cube root computed
+ *     by bg_qr_cbrt_, or the trigonometric form with cos(acos(x)/3) from a
+ *     polynomial plus a Newton step); a root that is small compared with
+ *     the cubic's scale is polished by guarded Newton steps.  When m^2 and
+ *     n^2 both cancel heavily (near-identical factors, e.g. near-double
+ *     complex pairs) phi is refined on h(phi) = m^2 n^2 - (mn)^2 evaluated
+ *     in that factored form, whose rounding noise is a backward error.  When
+ *     the two largest resolvent roots nearly coincide, rounding may have made
+ *     a complex pair look real (or the reverse), so an alternative root is
+ *     also tried and the candidate with the smallest residual is kept.
+ *  5. If the factorisation does not reproduce A, B, C, D to ~4 eps
+ *     componentwise, it is refined by Newton's method on the equations
+ *         al1+al2 = A, be1+be2+al1 al2 = B, al1 be2+al2 be1 = C, be1 be2 = D
+ *     (closed-form inverse Jacobian; its determinant is the resultant of the
+ *     two quadratics), keeping a step only if it lowers the componentwise
+ *     relative residual, as in Strobach (2010) and Orellana & De Michele
+ *     (2020).  Usually the Ferrari step is already at rounding level.
+ *  6. Four real roots: if the pairing splits two close roots between the
+ *     factors (small resultant), the roots are re-paired into the best
+ *     conditioned pairing and refined again.
+ *  7. Each quadratic t^2 + p t + c is solved without cancellation: real roots
+ *     q = -(p + sign(p) sqrt(p^2 - 4c))/2 and c/q, complex -p/2 +- i w.
+ *  8. Roots are scaled back by 2^k (exact) and sorted.
  *
  * References
  *  - P. Strobach, "The fast quartic solver", J. Comput. Appl. Math. 234
  *    (2010) 3007-3024.
  *  - A. G. Flocke, "Algorithm 954: An accurate and efficient cubic and
- *    quartic equation solver for physical applications", ACM TOMS 41 (2015).
+ *    quartic equation solver for physical applications", ACM Trans. Math.
+ *    Softw. 41 (2015), article 30.
  *  - A. G. Orellana, C. De Michele, "Algorithm 1010: Boosting efficiency in
- *    solving quartic equations with no compromise in accuracy", ACM TOMS 46
- *    (2020).
- *
- * Entry point:
- *   static int bg_quartic_roots(const double a[5], double re[4], double im[4]);
- *   Roots of a[0] s^4 + a[1] s^3 + a[2] s^2 + a[3] s + a[4].
- *   Returns 0 on success; 1 if a[0] == 0; 2 if a coefficient is not finite;
- *   3 if a root overflows the double range.  On failure re/im are NaN.
+ *    solving quartic equations with no compromise in accuracy", ACM Trans.
+ *    Math. Softw. 46 (2020), article 20.
  */
 
 #include <math.h>
@@ -108,7 +122,7 @@ static inline int bg_qr_ilogb_(double x)
     return e - 1023;
 }
 
-/* x * 2^n, exact unless the result is subnormal / overflows. */
+/* x * 2^n, exact unless the result is subnormal or overflows. */
 static inline double bg_qr_scale2_(double x, int n)
 {
     if (n >= -1022 && n <= 1023) {
@@ -119,20 +133,41 @@ static inline double bg_qr_scale2_(double x, int n)
     return ldexp(x, n);
 }
 
+/* ceil(n / d) for d > 0. */
 static inline int bg_qr_ceildiv_(int n, int d)
 {
     return n >= 0 ? (n + d - 1) / d : -((-n) / d);
 }
 
-/* Roots of t^2 + p t + c (p, c of moderate size). */
+/* Power of two within a factor 2 of 1/s, for s >= 0 (1 for s == 0). */
+static inline double bg_qr_inv2_(double s)
+{
+    bg_qr_bits_ v;
+    unsigned long long e;
+    v.d = s;
+    e = (v.u >> 52) & 0x7ffu;
+    if (e == 0) return s == 0.0 ? 1.0 : 0x1p1000;
+    if (e >= 2046) return 0x1p-1000;
+    v.u = (2046u - e) << 52;
+    return v.d;
+}
+
+/* Roots of t^2 + p t + c, returned ordered by (re, im). */
 static inline void bg_qr_quad_(double p, double c, double *r1, double *i1,
                                double *r2, double *i2)
 {
     double disc = p * p - 4.0 * c;
-    if (disc >= 0.0) {
+    if (p == 0.0) {                      /* exact +- pair */
+        double r = sqrt(fabs(c));
+        *r1 = c < 0.0 ? -r : 0.0;
+        *r2 = c <= 0.0 ? r : 0.0;
+        *i1 = c <= 0.0 ? 0.0 : -r;
+        *i2 = c <= 0.0 ? 0.0 : r;
+    } else if (disc >= 0.0) {
         double q = -0.5 * (p + copysign(sqrt(disc), p));
-        *r1 = q;
-        *r2 = (q != 0.0) ? c / q : 0.0;
+        double q2 = (q != 0.0) ? c / q : 0.0;
+        *r1 = q < q2 ? q : q2;                /* ordered pair */
+        *r2 = q < q2 ? q2 : q;
         *i1 = 0.0;
         *i2 = 0.0;
     } else {
@@ -144,43 +179,185 @@ static inline void bg_qr_quad_(double p, double c, double *r1, double *i1,
     }
 }
 
-/* Largest real root of x^3 + c2 x^2 + c1 x + c0 (coefficients of moderate
-   size), closed form plus one guarded Newton step. */
-static inline double bg_qr_cubic_max_(double c2, double c1, double c0)
+/* ------------------------------------------------------------------ cubic */
+
+/* Cube root (faster than libm's cbrt): exponent split, degree-4 polynomial
+   for cbrt on [1, 2) (relative error < 1e-5), one Halley step (cubic
+   convergence) -> ~1 ulp. */
+static inline double bg_qr_cbrt_(double x)
+{
+    static const double tab[3] = {
+        1.0, 1.2599210498948731648, 1.5874010519681994748
+    };
+    bg_qr_bits_ v;
+    double m, mr, y, y3;
+    int e, q, r, adj = 0;
+    if (x == 0.0) return x;
+    v.d = fabs(x);
+    if (((v.u >> 52) & 0x7ffu) == 0) {          /* subnormal */
+        v.d = fabs(x) * 0x1p54;
+        adj = 18;
+    }
+    e = (int)((v.u >> 52) & 0x7ffu) - 1023;
+    v.u = (v.u & 0x000fffffffffffffull) | 0x3ff0000000000000ull;
+    m = v.d;                                   /* in [1, 2) */
+    q = (e + 3072) / 3 - 1024;                 /* floor(e / 3) */
+    r = e - 3 * q;                             /* 0, 1, 2 */
+    mr = m * (double)(1 << r);                 /* exact, in [1, 8) */
+    y = (0.5069854943880301 + m * (0.718139373085199 + m * (-0.30059922923111204
+        + m * (0.08608701748904225 - 0.010603381045267517 * m)))) * tab[r];
+    y3 = y * y * y;
+    y *= (y3 + 2.0 * mr) / (2.0 * y3 + mr);
+    v.u = (unsigned long long)(q - adj + 1023) << 52;
+    return copysign(y * v.d, x);
+}
+
+/* Real roots of x^3 + c2 x^2 + c1 x + c0 (coefficients of moderate size),
+   closed form, not polished.  Returns 3 with r[0] >= r[1] >= r[2] the three
+   real roots, or 1 with r[0] the real root, r[1] the real part and r[2] >= 0
+   the imaginary part of the complex pair. */
+static inline int bg_qr_cubic_raw_(double c2, double c1, double c0, double r[3])
 {
     double s = c2 * (1.0 / 3.0);
     double P3 = (c1 - c2 * s) * (1.0 / 3.0);          /* P/3 */
     double Q2 = 0.5 * (c0 - s * c1) + s * s * s;      /* Q/2 */
     double disc = Q2 * Q2 + P3 * P3 * P3;
-    double z, x, f, df;
     if (disc <= 0.0) {
-        /* three real roots: z = 2 rho cos(theta/3), cos(theta) = -Q2/rho^3 */
+        /* z_k = 2 rho cos((theta - 2 pi k)/3), cos(theta) = -Q2/rho^3 */
         double rho = sqrt(-P3);
+        double z0 = 0.0, z1 = 0.0, z2 = 0.0;
         if (rho > 0.0) {
-            double ct = -Q2 / (rho * rho * rho);
-            if (ct > 1.0) ct = 1.0;
-            if (ct < -1.0) ct = -1.0;
-            z = 2.0 * rho * cos(acos(ct) * (1.0 / 3.0));
-        } else {
-            z = 0.0;
+            double ct = -Q2 / (rho * rho * rho), cs, cs2, sn, y, y2, g, dg;
+            if (!(ct <= 1.0)) ct = 1.0;            /* also catches NaN */
+            if (!(ct >= -1.0)) ct = -1.0;
+            /* cs = cos(acos(ct) / 3) in [1/2, 1]: polynomial in
+               y = cos(acos(ct) / 2) (error < 5e-10), then one Newton step
+               on 4 cs^3 - 3 cs = ct (no libm acos/cos) */
+            y = sqrt(0.5 + 0.5 * ct);
+            y2 = y * y;
+            cs = (0.5000000004164753 + y * 0.577350180351842)
+               + y2 * ((-0.11110796538771148 + y * 0.05341475823410516)
+               + y2 * ((-0.032609839809674405 + y * 0.021549328022897205)
+               + y2 * ((-0.01350500066777567 + y * 0.006852293875380148)
+               + y2 * (-0.002316456466634282 + y * 0.00037270184753205964))));
+            cs2 = cs * cs;
+            g = (4.0 * cs2 - 3.0) * cs - ct;
+            dg = 12.0 * cs2 - 3.0;
+            if (fabs(g) < 1e-3 * dg)
+                cs -= g / dg;
+            sn = sqrt(fabs(1.0 - cs * cs)) * 1.73205080756887729353;
+            z0 = 2.0 * rho * cs;
+            z1 = rho * (sn - cs);
+            z2 = -rho * (sn + cs);
         }
+        r[0] = z0 - s;
+        r[1] = z1 - s;
+        r[2] = z2 - s;
+        return 3;
     } else {
-        double T = -Q2 - copysign(sqrt(disc), Q2);
-        double u = cbrt(T);
-        z = (u != 0.0) ? u - P3 / u : 0.0;
+        /* Cardano without cancellation: z = u + v, u^3 = T, v = -P3 / u */
+        double T = -Q2 - copysign(sqrt(disc), Q2);     /* |T| >= sqrt(disc) */
+        double w = -P3 / T;                            /* overlaps cbrt */
+        double u = bg_qr_cbrt_(T);
+        double v = w * u * u;
+        double z = u + v;
+        r[0] = z - s;
+        r[1] = -0.5 * z - s;
+        r[2] = 0.86602540378443864676 * fabs(u - v);
+        return 1;
     }
-    x = z - s;
-    f = ((x + c2) * x + c1) * x + c0;
-    df = (3.0 * x + 2.0 * c2) * x + c1;
-    if (df != 0.0) {
-        double dx = f / df;
-        if (fabs(dx) <= 1e-3 * (1.0 + fabs(x)))
-            x -= dx;
+}
+
+/* bg_qr_cubic_raw_ with a power-of-two rescaling when all roots are tiny
+   (squares and cubes of its intermediate quantities would underflow). */
+static inline int bg_qr_cubic_(double c2, double c1, double c0, double r[3])
+{
+    int n, k = -2000, kk;
+    if (!(fabs(c2) < 0x1p-100 && fabs(c1) < 0x1p-200 && fabs(c0) < 0x1p-300))
+        return bg_qr_cubic_raw_(c2, c1, c0, r);
+    if (c2 != 0.0) k = bg_qr_ilogb_(c2) + 1;
+    if (c1 != 0.0) { kk = bg_qr_ceildiv_(bg_qr_ilogb_(c1) + 1, 2); k = kk > k ? kk : k; }
+    if (c0 != 0.0) { kk = bg_qr_ceildiv_(bg_qr_ilogb_(c0) + 1, 3); k = kk > k ? kk : k; }
+    if (k == -2000) { r[0] = r[1] = r[2] = 0.0; return 3; }
+    n = bg_qr_cubic_raw_(bg_qr_scale2_(c2, -k), bg_qr_scale2_(c1, -2 * k),
+                         bg_qr_scale2_(c0, -3 * k), r);
+    r[0] = bg_qr_scale2_(r[0], k);
+    r[1] = bg_qr_scale2_(r[1], k);
+    r[2] = bg_qr_scale2_(r[2], k);
+    return n;
+}
+
+/* Newton steps (at most 4) for a root of x^3 + c2 x^2 + c1 x + c0, each kept
+   only if it is small compared with the scale sc of the roots and lowers
+   |f| (so it never jumps away from a near-double root).  Used for roots
+   that are small compared with sc, which the closed form gives only to
+   absolute accuracy eps * sc. */
+static inline double bg_qr_cubic_polish_(double x, double c2, double c1,
+                                         double c0, double sc)
+{
+    double f = ((x + c2) * x + c1) * x + c0;
+    int it;
+    for (it = 0; it < 4 && f != 0.0; ++it) {
+        double df = (3.0 * x + 2.0 * c2) * x + c1, dx, xn, fn;
+        if (df == 0.0) break;
+        dx = f / df;
+        if (!(fabs(dx) <= 1e-6 * sc)) break;
+        xn = x - dx;
+        fn = ((xn + c2) * xn + c1) * xn + c0;
+        if (!(fabs(fn) < fabs(f))) break;
+        x = xn;
+        f = fn;
+        if (fabs(dx) <= 0x1p-52 * fabs(x)) break;
     }
     return x;
 }
 
-/* Weighted residual of the quartic factorisation. */
+/* Refine a resolvent root phi on h(phi) = m2 n2 - mn^2 in factored form
+   (m2 = A^2/4 - B + phi, n2 = phi^2/4 - D, mn = (A phi - 2C)/4).  Used when
+   m2 and n2 both cancel heavily: then the rounding noise of h is a backward
+   error, while the expanded cubic gives phi only to ~sqrt(eps).  Steps come
+   from the local quadratic model of h; when both model roots are close (a
+   close pair of resolvent roots) the larger is taken, since the real
+   pairing belongs to the larger one.  Steps are kept while they are small
+   and lower |h|. */
+static inline double bg_qr_phi_polish_(double phi, double A, double B,
+                                       double C, double D)
+{
+    double hA = 0.5 * A, k2 = hA * hA - B;
+    double m2 = k2 + phi, n2 = 0.25 * phi * phi - D;
+    double mn = 0.25 * (A * phi - 2.0 * C);
+    double lim = 1e-6 * (fabs(phi) + fabs(k2));
+    double h = m2 * n2 - mn * mn;
+    int it;
+    for (it = 0; it < 6 && h != 0.0; ++it) {
+        double h1 = n2 + 0.5 * (m2 * phi - mn * A);
+        double a2 = 0.75 * phi - 0.25 * B;             /* h''/2 */
+        double disc = h1 * h1 - 4.0 * a2 * h, d, pn, hn;
+        if (disc < 0.0 || a2 == 0.0) {
+            d = (a2 != 0.0) ? -0.5 * h1 / a2 : (h1 != 0.0 ? -h / h1 : 0.0);
+        } else {
+            double q = -0.5 * (h1 + copysign(sqrt(disc), h1));
+            double d1 = q / a2, d2 = (q != 0.0) ? h / q : 0.0;
+            if (fabs(d1) <= lim && fabs(d2) <= lim)
+                d = d1 > d2 ? d1 : d2;
+            else
+                d = fabs(d1) < fabs(d2) ? d1 : d2;
+        }
+        if (!(fabs(d) <= lim) || d == 0.0) break;
+        pn = phi + d;
+        m2 = k2 + pn; n2 = 0.25 * pn * pn - D; mn = 0.25 * (A * pn - 2.0 * C);
+        hn = m2 * n2 - mn * mn;
+        if (!(fabs(hn) < fabs(h))) break;
+        phi = pn;
+        h = hn;
+    }
+    return phi;
+}
+
+/* --------------------------------------------------- quartic factorisation */
+
+/* Residual of (t^2 + x0 t + x1)(t^2 + x2 t + x3) = t^4 + c0 t^3 + c1 t^2 +
+   c2 t + c3, weighted by w. */
 static inline double bg_qr_res4_(const double x[4], const double c[4],
                                  const double w[4], double F[4])
 {
@@ -192,73 +369,242 @@ static inline double bg_qr_res4_(const double x[4], const double c[4],
          + fabs(F[3]) * w[3];
 }
 
-/* Newton refinement of (t^2 + x0 t + x1)(t^2 + x2 t + x3) = t^4 + c0 t^3 +
-   c1 t^2 + c2 t + c3.  Returns the |resultant| of the final factors. */
-static inline double bg_qr_newton4_(double x[4], const double c[4])
+/* Weights: 1 / (size of the terms of each coefficient equation). */
+static inline void bg_qr_weights_(const double x[4], const double c[4],
+                                  double w[4])
 {
-    double w[4], F[4], xn[4], Fn[4], e, en, da, db;
+    w[0] = bg_qr_inv2_(fabs(x[0]) + fabs(x[2]) + fabs(c[0]));
+    w[1] = bg_qr_inv2_(fabs(x[1]) + fabs(x[3]) + fabs(x[0] * x[2]) + fabs(c[1]));
+    w[2] = bg_qr_inv2_(fabs(x[0] * x[3]) + fabs(x[2] * x[1]) + fabs(c[2]));
+    w[3] = bg_qr_inv2_(fabs(x[1] * x[3]) + fabs(c[3]));
+}
+
+/* Is the factorisation already exact to rounding level (componentwise)? */
+static inline int bg_qr_fact_ok_(const double x[4], const double c[4])
+{
+    const double tol = 0x1p-50;                       /* ~ 14 eps */
+    double p02 = x[0] * x[2], p03 = x[0] * x[3], p21 = x[2] * x[1];
+    double p13 = x[1] * x[3];
+    return fabs(x[0] + x[2] - c[0]) <= tol * (fabs(x[0]) + fabs(x[2]))
+        && fabs(x[1] + x[3] + p02 - c[1]) <= tol * (fabs(x[1]) + fabs(x[3]) + fabs(p02))
+        && fabs(p03 + p21 - c[2]) <= tol * (fabs(p03) + fabs(p21))
+        && fabs(p13 - c[3]) <= tol * fabs(p13);
+}
+
+/* Newton refinement of the factorisation x (see bg_qr_res4_). */
+static inline void bg_qr_newton4_(double x[4], const double c[4])
+{
+    double w[4], F[4], xn[4], Fn[4], d[4], e, en;
     int it;
-    /* weights: 1 / (size of the terms of each equation) */
-    {
-        double s0 = fabs(x[0]) + fabs(x[2]) + fabs(c[0]);
-        double s1 = fabs(x[1]) + fabs(x[3]) + fabs(x[0] * x[2]) + fabs(c[1]);
-        double s2 = fabs(x[0] * x[3]) + fabs(x[2] * x[1]) + fabs(c[2]);
-        double s3 = fabs(x[1] * x[3]) + fabs(c[3]);
-        w[0] = s0 > 0.0 ? 1.0 / s0 : 1.0;
-        w[1] = s1 > 0.0 ? 1.0 / s1 : 1.0;
-        w[2] = s2 > 0.0 ? 1.0 / s2 : 1.0;
-        w[3] = s3 > 0.0 ? 1.0 / s3 : 1.0;
-    }
+    bg_qr_weights_(x, c, w);
     e = bg_qr_res4_(x, c, w, F);
     for (it = 0; it < 8 && e > 2e-15; ++it) {
+        double da = x[0] - x[2], db = x[1] - x[3];
         double g = x[0] * x[3] - x[2] * x[1];
-        double det, Wv, T, inv;
-        da = x[0] - x[2];
-        db = x[1] - x[3];
-        det = db * db + da * g;
+        double det = db * db + da * g;                /* resultant */
+        double Wv, T, inv;
         if (det == 0.0)
             break;
         inv = 1.0 / det;
         Wv = F[0] * g + F[1] * db - F[2] * da;
         T = -g * F[1] - db * F[2] + da * F[3];
-        xn[0] = x[0] - (F[0] * (x[0] * g + x[1] * db) + T) * inv;
-        xn[1] = x[1] - (x[1] * Wv + F[3] * (x[0] * da - db)) * inv;
-        xn[2] = x[2] + (F[0] * (x[2] * g + x[3] * db) + T) * inv;
-        xn[3] = x[3] + (x[3] * Wv - F[3] * (db - x[2] * da)) * inv;
+        d[0] = (F[0] * (x[0] * g + x[1] * db) + T) * inv;
+        d[1] = (x[1] * Wv + F[3] * (x[0] * da - db)) * inv;
+        d[2] = -(F[0] * (x[2] * g + x[3] * db) + T) * inv;
+        d[3] = -(x[3] * Wv - F[3] * (db - x[2] * da)) * inv;
+        xn[0] = x[0] - d[0]; xn[1] = x[1] - d[1];
+        xn[2] = x[2] - d[2]; xn[3] = x[3] - d[3];
         en = bg_qr_res4_(xn, c, w, Fn);
-        if (!(en < e))
-            break;
+        if (!(en < e)) {
+            /* (near-)singular Jacobian: one halved step before giving up */
+            xn[0] = x[0] - 0.5 * d[0]; xn[1] = x[1] - 0.5 * d[1];
+            xn[2] = x[2] - 0.5 * d[2]; xn[3] = x[3] - 0.5 * d[3];
+            en = bg_qr_res4_(xn, c, w, Fn);
+            if (!(en < e))
+                break;
+        }
         x[0] = xn[0]; x[1] = xn[1]; x[2] = xn[2]; x[3] = xn[3];
-        F[0] = Fn[0]; F[1] = Fn[1]; F[2] = Fn[2]; F[3] = Fn[3];
-        e = en;
+        /* re-weight at the new point: a coefficient that was swamped by a
+           wrong large term must now be matched to its own size */
+        bg_qr_weights_(x, c, w);
+        e = bg_qr_res4_(x, c, w, F);
     }
-    da = x[0] - x[2];
-    db = x[1] - x[3];
-    return fabs(db * db + da * (x[0] * x[3] - x[2] * x[1]));
 }
 
-/* Roots of t^3 + A t^2 + B t + C, C != 0: (t - rho)(t^2 + e1 t + e0). */
+/* Ferrari factorisation (t^2 + y0 t + y1)(t^2 + y2 t + y3) from a resolvent
+   root phi = y1 + y3 (phi is refined first when the factors are nearly
+   identical). */
+static inline void bg_qr_ferrari_(double A, double B, double C, double D,
+                                  double phi, double sc, double y[4])
+{
+    double hA = 0.5 * A, k2 = hA * hA - B;
+    double m2 = k2 + phi;
+    double n2 = 0.25 * phi * phi - D;
+    double m, n, mn, bp, bm;
+    if (fabs(m2) <= 1e-4 * (fabs(k2) + fabs(phi)) &&
+        fabs(n2) <= 1e-4 * (0.25 * phi * phi + fabs(D))) {
+        phi = bg_qr_phi_polish_(phi, A, B, C, D);
+        m2 = k2 + phi;
+        n2 = 0.25 * phi * phi - D;
+    }
+    mn = 0.25 * (A * phi - 2.0 * C);
+    if (m2 < 0.0) m2 = 0.0;
+    if (n2 < 0.0) n2 = 0.0;
+    /* m or n from its square, whichever has less relative cancellation, the
+       other from mn; the smaller constant term from be1 be2 = D (its
+       division is arranged so that it does not wait for the other one) */
+    {
+        /* compared: sizes of the terms of m2 and n2, including the
+           uncertainty of phi itself (~ eps * sc, sc the resolvent's scale) */
+        int usem = m2 * (0.25 * phi * phi + fabs(D) + 0.5 * fabs(phi) * sc)
+                   >= n2 * (fabs(k2) + fabs(phi) + sc);
+        if (usem && m2 > 0.0) {
+            double g;
+            m = sqrt(m2);
+            n = mn / m;
+            if (phi * mn >= 0.0) {             /* |phi/2 + n| is the larger */
+                g = 0.5 * phi * m + mn;
+                bp = 0.5 * phi + n;
+                bm = (g != 0.0) ? D * m / g : 0.5 * phi - n;
+            } else {
+                g = 0.5 * phi * m - mn;
+                bm = 0.5 * phi - n;
+                bp = (g != 0.0) ? D * m / g : 0.5 * phi + n;
+            }
+        } else {
+            n = sqrt(n2);
+            m = (n > 0.0) ? mn / n : sqrt(m2);
+            bp = 0.5 * phi + n;
+            bm = 0.5 * phi - n;
+            if (fabs(bp) >= fabs(bm)) {
+                if (bp != 0.0) bm = D / bp;
+            } else {
+                bp = D / bm;
+            }
+        }
+    }
+    y[0] = hA + m; y[1] = bp;
+    y[2] = hA - m; y[3] = bm;
+}
+
+/* Roots of t^4 + A t^3 + B t^2 + C t + D, D != 0, not (A == 0 and C == 0). */
+static inline void bg_qr_general_(double A, double B, double C, double D,
+                                  double re[4], double im[4])
+{
+    double c[4], x[4], phis[3], alt = 0.0, r2, r3, phi, sc;
+    int nphi, try_alt;
+    c[0] = A; c[1] = B; c[2] = C; c[3] = D;
+
+    r2 = A * C - 4.0 * D;
+    r3 = D * (4.0 * B - A * A) - C * C;
+    nphi = bg_qr_cubic_(-B, r2, r3, phis);
+    /* the closed form is accurate unless phi is small compared with the
+       terms it was formed from */
+    phi = phis[0];
+    sc = fabs(B) + fabs(phis[0]) + fabs(phis[1]) + fabs(phis[2]);
+    if (fabs(phi) < 1e-2 * sc)
+        phi = bg_qr_cubic_polish_(phi, -B, r2, r3, sc);
+    bg_qr_ferrari_(A, B, C, D, phi, sc, x);
+
+    /* The real pairing belongs to the largest real resolvent root.  Rounding
+       can turn two nearly equal real roots into a complex pair or the
+       reverse, and then the largest computed root may be the wrong one:
+       an alternative is tried too and the best residual is kept. */
+    if (nphi == 3) {
+        try_alt = phis[0] - phis[1] <= 1e-5 * (fabs(phis[0]) + fabs(phis[2]));
+        alt = phis[2];
+    } else {
+        try_alt = phis[1] > phis[0] &&
+                  phis[2] <= 1e-5 * (fabs(phis[0]) + fabs(phis[1]));
+        alt = phis[1];
+    }
+    if (try_alt) {
+        /* for each candidate also rebuild the linear coefficients from the
+           constant terms (accurate when one factor is much smaller) */
+        double y[4], w[4], F[4], e, ebest;
+        int j, v;
+        bg_qr_weights_(x, c, w);
+        ebest = bg_qr_res4_(x, c, w, F);
+        for (j = 0; j < 2; ++j) {
+            if (j == 0) {
+                y[0] = x[0]; y[1] = x[1]; y[2] = x[2]; y[3] = x[3];
+            } else {
+                bg_qr_ferrari_(A, B, C, D,
+                               bg_qr_cubic_polish_(alt, -B, r2, r3, sc), sc, y);
+            }
+            for (v = (j == 0); v < 2; ++v) {
+                if (v == 1) {
+                    double dd = y[3] - y[1];
+                    if (dd == 0.0) continue;
+                    dd = 1.0 / dd;
+                    y[0] = (C - A * y[1]) * dd;
+                    y[2] = (A * y[3] - C) * dd;
+                }
+                bg_qr_weights_(y, c, w);
+                e = bg_qr_res4_(y, c, w, F);
+                if (e < ebest) {
+                    ebest = e;
+                    x[0] = y[0]; x[1] = y[1]; x[2] = y[2]; x[3] = y[3];
+                }
+            }
+        }
+    }
+
+    if (!bg_qr_fact_ok_(x, c))
+        bg_qr_newton4_(x, c);
+    bg_qr_quad_(x[0], x[1], &re[0], &im[0], &re[1], &im[1]);
+    bg_qr_quad_(x[2], x[3], &re[2], &im[2], &re[3], &im[3]);
+
+    /* Four real roots: if the pairing splits two close roots between the
+       factors, re-pair into the best conditioned pairing (largest
+       resultant) and refine again. */
+    if (im[0] == 0.0 && im[2] == 0.0) {
+        double d01 = re[0] - re[1], d02 = re[0] - re[2], d03 = re[0] - re[3];
+        double d12 = re[1] - re[2], d13 = re[1] - re[3], d23 = re[2] - re[3];
+        double pcur = fabs(d02 * d03 * d12 * d13);    /* {01}{23} */
+        double p1 = fabs(d01 * d03 * d12 * d23);      /* {02}{13} */
+        double p2 = fabs(d01 * d02 * d13 * d23);      /* {03}{12} */
+        if (pcur < 0.125 * (p1 > p2 ? p1 : p2)) {
+            double r0 = re[0], r1 = re[1], r2_ = re[2], r3_ = re[3];
+            if (p1 >= p2) {
+                x[0] = -(r0 + r2_); x[1] = r0 * r2_;
+                x[2] = -(r1 + r3_); x[3] = r1 * r3_;
+            } else {
+                x[0] = -(r0 + r3_); x[1] = r0 * r3_;
+                x[2] = -(r1 + r2_); x[3] = r1 * r2_;
+            }
+            bg_qr_newton4_(x, c);
+            bg_qr_quad_(x[0], x[1], &re[0], &im[0], &re[1], &im[1]);
+            bg_qr_quad_(x[2], x[3], &re[2], &im[2], &re[3], &im[3]);
+        }
+    }
+}
+
+/* ---------------------------------------------------- special structures */
+
+/* Roots of t^3 + A t^2 + B t + C, C != 0, as (t - rho)(t^2 + e1 t + e0). */
 static inline void bg_qr_cubic_roots_(double A, double B, double C,
                                       double re[3], double im[3])
 {
-    double r = bg_qr_cubic_max_(A, B, C);
-    double e1 = A + r;
-    double e0 = (r != 0.0) ? -C / r : B + r * e1;
-    double w1, w2, w3, G1, G2, G3, e;
+    double rr[3], r, e1, e0, w1, w2, w3, G1, G2, G3, e;
     int it;
-    {
-        double s1 = fabs(e1) + fabs(r) + fabs(A);
-        double s2 = fabs(e0) + fabs(r * e1) + fabs(B);
-        double s3 = fabs(r * e0) + fabs(C);
-        w1 = s1 > 0.0 ? 1.0 / s1 : 1.0;
-        w2 = s2 > 0.0 ? 1.0 / s2 : 1.0;
-        w3 = s3 > 0.0 ? 1.0 / s3 : 1.0;
-    }
+    if (bg_qr_cubic_(A, B, C, rr) == 3 && rr[0] - rr[1] < rr[1] - rr[2])
+        r = rr[2];                     /* most isolated real root */
+    else
+        r = rr[0];
+    r = bg_qr_cubic_polish_(r, A, B, C,
+                            fabs(A) + fabs(rr[0]) + fabs(rr[1]) + fabs(rr[2]));
+    e1 = A + r;
+    e0 = (r != 0.0) ? -C / r : B + r * e1;
+    w1 = bg_qr_inv2_(fabs(e1) + fabs(r) + fabs(A));
+    w2 = bg_qr_inv2_(fabs(e0) + fabs(r * e1) + fabs(B));
+    w3 = bg_qr_inv2_(fabs(r * e0) + fabs(C));
     G1 = e1 - r - A;
     G2 = e0 - r * e1 - B;
     G3 = -r * e0 - C;
     e = fabs(G1) * w1 + fabs(G2) * w2 + fabs(G3) * w3;
     for (it = 0; it < 8 && e > 2e-15; ++it) {
+        /* Newton on e1 - r = A, e0 - r e1 = B, -r e0 = C */
         double Qr = (r + e1) * r + e0;
         double inv, x0, x1, x2, rn, e1n, e0n, H1, H2, H3, en;
         if (Qr == 0.0)
@@ -278,76 +624,15 @@ static inline void bg_qr_cubic_roots_(double A, double B, double C,
             break;
         r = rn; e1 = e1n; e0 = e0n;
         G1 = H1; G2 = H2; G3 = H3;
-        e = en;
+        /* re-weight at the new point (see bg_qr_newton4_) */
+        w1 = bg_qr_inv2_(fabs(e1) + fabs(r) + fabs(A));
+        w2 = bg_qr_inv2_(fabs(e0) + fabs(r * e1) + fabs(B));
+        w3 = bg_qr_inv2_(fabs(r * e0) + fabs(C));
+        e = fabs(G1) * w1 + fabs(G2) * w2 + fabs(G3) * w3;
     }
     re[0] = r;
     im[0] = 0.0;
     bg_qr_quad_(e1, e0, &re[1], &im[1], &re[2], &im[2]);
-}
-
-/* Roots of t^4 + A t^3 + B t^2 + C t + D, D != 0, not (A == 0 and C == 0). */
-static inline void bg_qr_general_(double A, double B, double C, double D,
-                                  double re[4], double im[4])
-{
-    double c[4];
-    double x[4];
-    double phi, hA = 0.5 * A, m2, n2, mn, m, n, bp, bm;
-    double res;
-    c[0] = A; c[1] = B; c[2] = C; c[3] = D;
-
-    phi = bg_qr_cubic_max_(-B, A * C - 4.0 * D, D * (4.0 * B - A * A) - C * C);
-    m2 = hA * hA - B + phi;
-    n2 = 0.25 * phi * phi - D;
-    mn = 0.25 * (A * phi - 2.0 * C);
-    if (m2 < 0.0) m2 = 0.0;
-    if (n2 < 0.0) n2 = 0.0;
-    /* take m or n from its square, whichever has less relative cancellation */
-    if (m2 * (0.25 * phi * phi + fabs(D)) >= n2 * (hA * hA + fabs(B) + fabs(phi))) {
-        m = sqrt(m2);
-        n = (m > 0.0) ? mn / m : sqrt(n2);
-    } else {
-        n = sqrt(n2);
-        m = (n > 0.0) ? mn / n : sqrt(m2);
-    }
-    bp = 0.5 * phi + n;
-    bm = 0.5 * phi - n;
-    if (fabs(bp) >= fabs(bm)) {
-        if (bp != 0.0) bm = D / bp;
-    } else {
-        bp = D / bm;
-    }
-    x[0] = hA + m; x[1] = bp;
-    x[2] = hA - m; x[3] = bm;
-
-    res = bg_qr_newton4_(x, c);
-    bg_qr_quad_(x[0], x[1], &re[0], &im[0], &re[1], &im[1]);
-    bg_qr_quad_(x[2], x[3], &re[2], &im[2], &re[3], &im[3]);
-
-    /* four real roots: make sure close roots are not split between factors */
-    if (im[0] == 0.0 && im[2] == 0.0) {
-        double r[4], t;
-        double radj, rnest, rbest;
-        r[0] = re[0]; r[1] = re[1]; r[2] = re[2]; r[3] = re[3];
-#define BG_QR_CSWAP_(i, j) if (r[j] < r[i]) { t = r[i]; r[i] = r[j]; r[j] = t; }
-        BG_QR_CSWAP_(0, 1) BG_QR_CSWAP_(2, 3) BG_QR_CSWAP_(0, 2)
-        BG_QR_CSWAP_(1, 3) BG_QR_CSWAP_(1, 2)
-#undef BG_QR_CSWAP_
-        radj = (r[2] - r[0]) * (r[3] - r[0]) * (r[2] - r[1]) * (r[3] - r[1]);
-        rnest = (r[1] - r[0]) * (r[2] - r[0]) * (r[3] - r[1]) * (r[3] - r[2]);
-        rbest = radj >= rnest ? radj : rnest;
-        if (res < 0.125 * rbest) {
-            if (radj >= rnest) {
-                x[0] = -(r[0] + r[1]); x[1] = r[0] * r[1];
-                x[2] = -(r[2] + r[3]); x[3] = r[2] * r[3];
-            } else {
-                x[0] = -(r[0] + r[3]); x[1] = r[0] * r[3];
-                x[2] = -(r[1] + r[2]); x[3] = r[1] * r[2];
-            }
-            (void)bg_qr_newton4_(x, c);
-            bg_qr_quad_(x[0], x[1], &re[0], &im[0], &re[1], &im[1]);
-            bg_qr_quad_(x[2], x[3], &re[2], &im[2], &re[3], &im[3]);
-        }
-    }
 }
 
 /* Roots of t^4 + B t^2 + D, D != 0. */
@@ -371,10 +656,9 @@ static inline void bg_qr_biquad_(double B, double D, double re[4], double im[4])
             }
         }
     } else {
-        /* t^2 = x +- i y, |t^2| = sqrt(D) */
+        /* t^2 = x +- i y with |t^2| = sqrt(D) */
         double xr = -0.5 * B, yi = 0.5 * sqrt(-disc);
-        double mod = sqrt(D);
-        double sr = sqrt(0.5 * (mod + fabs(xr)));
+        double sr = sqrt(0.5 * (sqrt(D) + fabs(xr)));
         double u, v;
         if (xr >= 0.0) { u = sr; v = yi / (2.0 * sr); }
         else           { v = sr; u = yi / (2.0 * sr); }
@@ -385,16 +669,107 @@ static inline void bg_qr_biquad_(double B, double D, double re[4], double im[4])
     }
 }
 
+/* Roots of the scaled monic quartic t^4 + A t^3 + B t^2 + C t + D, as two
+   pairs (re[0], re[1]) and (re[2], re[3]), each ordered by (re, im). */
+static inline void bg_qr_core_(double A, double B, double C, double D,
+                               double re[4], double im[4])
+{
+    if (D == 0.0) {
+        re[0] = 0.0; im[0] = 0.0;
+        if (C == 0.0) {
+            re[1] = 0.0; im[1] = 0.0;
+            bg_qr_quad_(A, B, &re[2], &im[2], &re[3], &im[3]);
+        } else {
+            bg_qr_cubic_roots_(A, B, C, re + 1, im + 1);
+            re[0] = re[1] < 0.0 ? re[1] : 0.0;      /* order the real pair */
+            re[1] = re[1] < 0.0 ? 0.0 : re[1];
+        }
+    } else if (A == 0.0 && C == 0.0) {
+        bg_qr_biquad_(B, D, re, im);
+    } else {
+        bg_qr_general_(A, B, C, D, re, im);
+    }
+}
+
+/* ----------------------------------------------------------- normalisation */
+
+/* Exponent k with |a[i] / a[0]| < 2^(k i), i = 1..4, and scaled monic
+   coefficients c[i] = a[i] / (a[0] 2^(k i)), c[0] = 1.  Generic version,
+   valid over the whole double range. */
+static inline int bg_qr_normalise_slow_(const double a[5], double c[5])
+{
+    int e0 = bg_qr_ilogb_(a[0]), k = 0, i, first = 1;
+    double inv0;
+    for (i = 1; i <= 4; ++i) {
+        if (a[i] != 0.0) {
+            int ki = bg_qr_ceildiv_(bg_qr_ilogb_(a[i]) - e0 + 1, i);
+            if (first || ki > k) { k = ki; first = 0; }
+        }
+    }
+    inv0 = 1.0 / bg_qr_scale2_(a[0], -e0);             /* in (1/2, 1] */
+    c[0] = 1.0;
+    for (i = 1; i <= 4; ++i)
+        c[i] = (a[i] == 0.0) ? 0.0 : bg_qr_scale2_(a[i], -k * i - e0) * inv0;
+    return k;
+}
+
+/* Same, straight-line fast path for coefficient exponents within +-1000 of
+   each other (falls back to the generic version otherwise). */
+static inline int bg_qr_normalise_(const double a[5], double c[5])
+{
+    bg_qr_bits_ v;
+    int E0, E1, E2, E3, E4, k, k1, k2, k3, k4;
+    const int NONE = -100000, OFF = 4096;
+    double inv, P1, P2;
+    v.d = a[0]; E0 = (int)((v.u >> 52) & 0x7ffu);
+    v.d = a[1]; E1 = (int)((v.u >> 52) & 0x7ffu);
+    v.d = a[2]; E2 = (int)((v.u >> 52) & 0x7ffu);
+    v.d = a[3]; E3 = (int)((v.u >> 52) & 0x7ffu);
+    v.d = a[4]; E4 = (int)((v.u >> 52) & 0x7ffu);
+    /* subnormal (nonzero) coefficients go the generic way */
+    if (E0 == 0 || (E1 == 0 && a[1] != 0.0) || (E2 == 0 && a[2] != 0.0) ||
+        (E3 == 0 && a[3] != 0.0) || (E4 == 0 && a[4] != 0.0))
+        return bg_qr_normalise_slow_(a, c);
+    /* k_i = ceil((E_i - E0 + 1) / i), NONE for zero coefficients */
+    k1 = E1 ? E1 - E0 + 1 : NONE;
+    k2 = E2 ? (E2 - E0 + 1 + 2 * OFF + 1) / 2 - OFF : NONE;
+    k3 = E3 ? (E3 - E0 + 1 + 3 * OFF + 2) / 3 - OFF : NONE;
+    k4 = E4 ? (E4 - E0 + 1 + 4 * OFF + 3) / 4 - OFF : NONE;
+    k = k1 > k2 ? k1 : k2;
+    k3 = k3 > k4 ? k3 : k4;
+    k = k > k3 ? k : k3;
+    if (k == NONE) k = 0;
+    {
+        /* exponent range of the nonzero coefficients relative to a[0] */
+        int x1 = E1 ? E1 : E0, x2 = E2 ? E2 : E0, x3 = E3 ? E3 : E0;
+        int x4 = E4 ? E4 : E0, lo, hi;
+        lo = x1 < x2 ? x1 : x2; lo = lo < x3 ? lo : x3; lo = lo < x4 ? lo : x4;
+        hi = x1 > x2 ? x1 : x2; hi = hi > x3 ? hi : x3; hi = hi > x4 ? hi : x4;
+        if (k > 250 || k < -250 || hi - E0 > 1000 || E0 - lo > 1000)
+            return bg_qr_normalise_slow_(a, c);
+    }
+    inv = 1.0 / a[0];
+    v.u = (unsigned long long)(1023 - k) << 52;
+    P1 = v.d;                                  /* 2^-k, exact */
+    P2 = P1 * P1;
+    c[0] = 1.0;
+    c[1] = (a[1] * inv) * P1;
+    c[2] = (a[2] * inv) * P2;
+    c[3] = (a[3] * inv) * (P2 * P1);
+    c[4] = (a[4] * inv) * (P2 * P2);
+    return k;
+}
+
 /* ------------------------------------------------------------ entry point */
 
 static int bg_quartic_roots(const double a[5], double re[4], double im[4])
 {
     double c[5];
     double A, B, C, D;
-    int k = 0, e0, i, rc = 0;
+    int k, i, rc = 0, done = 0;
 
-    if (!(isfinite(a[0]) && isfinite(a[1]) && isfinite(a[2]) &&
-          isfinite(a[3]) && isfinite(a[4])))
+    /* x * 0 is NaN exactly for infinite or NaN x */
+    if (a[0] * 0.0 + a[1] * 0.0 + a[2] * 0.0 + a[3] * 0.0 + a[4] * 0.0 != 0.0)
         rc = 2;
     else if (a[0] == 0.0)
         rc = 1;
@@ -403,38 +778,31 @@ static int bg_quartic_roots(const double a[5], double re[4], double im[4])
         return rc;
     }
 
-    /* exact power-of-two normalisation */
-    e0 = bg_qr_ilogb_(a[0]);
-    {
-        int first = 1;
-        for (i = 1; i <= 4; ++i) {
-            if (a[i] != 0.0) {
-                int ki = bg_qr_ceildiv_(bg_qr_ilogb_(a[i]) - e0 + 1, i);
-                if (first || ki > k) { k = ki; first = 0; }
-            }
-        }
-    }
-    {
-        double a0n = bg_qr_scale2_(a[0], -e0);          /* in [1, 2) */
-        for (i = 1; i <= 4; ++i)
-            c[i] = (a[i] == 0.0) ? 0.0
-                 : bg_qr_scale2_(a[i], -k * i - e0) / a0n;
-    }
+    k = bg_qr_normalise_(a, c);
     A = c[1]; B = c[2]; C = c[3]; D = c[4];
 
-    if (D == 0.0) {
-        re[0] = 0.0; im[0] = 0.0;
-        if (C == 0.0) {
-            re[1] = 0.0; im[1] = 0.0;
-            bg_qr_quad_(A, B, &re[2], &im[2], &re[3], &im[3]);
-        } else {
-            bg_qr_cubic_roots_(A, B, C, re + 1, im + 1);
+    if (D != 0.0 && A != 0.0) {
+        /* four roots clustered around -A/4: solve the depressed quartic */
+        double h = 0.25 * A, h2 = h * h;
+        double p = B - 6.0 * h2;
+        double q = C - h * (2.0 * B - 8.0 * h2);
+        double r = D - h * (C - h * (B - 3.0 * h2));
+        if (fabs(p) <= 1e-2 * h2 && fabs(q) <= 1e-3 * h2 * fabs(h) &&
+            fabs(r) <= 1e-4 * h2 * h2) {
+            double dq[5];
+            int kk;
+            dq[0] = 1.0; dq[1] = 0.0; dq[2] = p; dq[3] = q; dq[4] = r;
+            kk = bg_qr_normalise_(dq, dq);
+            bg_qr_core_(0.0, dq[2], dq[3], dq[4], re, im);
+            for (i = 0; i < 4; ++i) {
+                re[i] = bg_qr_scale2_(re[i], kk) - h;
+                im[i] = bg_qr_scale2_(im[i], kk);
+            }
+            done = 1;
         }
-    } else if (A == 0.0 && C == 0.0) {
-        bg_qr_biquad_(B, D, re, im);
-    } else {
-        bg_qr_general_(A, B, C, D, re, im);
     }
+    if (!done)
+        bg_qr_core_(A, B, C, D, re, im);
 
     /* scale back (exact) */
     if (k != 0) {
@@ -452,7 +820,10 @@ static int bg_quartic_roots(const double a[5], double re[4], double im[4])
         }
     }
 
-    /* sort by (re, im) ascending: 5-comparator network */
+    /* Sort by (re, im) ascending.  Every path above delivers two pairs
+       (re[0], re[1]) and (re[2], re[3]) that are each already ordered, and
+       the scaling / shift preserve order, so an odd-even merge (three
+       compare-exchanges) suffices. */
     {
         double tr, ti;
 #define BG_QR_SWAP_(i, j)                                                   \
@@ -460,8 +831,7 @@ static int bg_quartic_roots(const double a[5], double re[4], double im[4])
             tr = re[i]; re[i] = re[j]; re[j] = tr;                          \
             ti = im[i]; im[i] = im[j]; im[j] = ti;                          \
         }
-        BG_QR_SWAP_(0, 1) BG_QR_SWAP_(2, 3) BG_QR_SWAP_(0, 2)
-        BG_QR_SWAP_(1, 3) BG_QR_SWAP_(1, 2)
+        BG_QR_SWAP_(0, 2) BG_QR_SWAP_(1, 3) BG_QR_SWAP_(1, 2)
 #undef BG_QR_SWAP_
     }
     return 0;
@@ -1684,18 +2054,30 @@ int bg_whipple_charpoly(int64_t npts, int64_t ndesigns, const double *coef,
     return BG_OK;
 }
 
+/* Roots at one point, written as 4 interleaved (re, im) pairs. */
+static int bg_roots(const double *c, double v, double *out)
+{
+    double a[5], re[4], im[4];
+    int k;
+    bg_polynomial(c, v, a);
+    if (bg_quartic_roots(a, re, im) != 0) return BG_ERR_DOMAIN;
+    for (k = 0; k < 4; ++k) {
+        out[2 * k] = re[k];
+        out[2 * k + 1] = im[k];
+    }
+    return BG_OK;
+}
+
 int bg_whipple_eigenvalues(int64_t npts, int64_t ndesigns, const double *coef,
-                           const int64_t *design, const double *v, double *re, double *im)
+                           const int64_t *design, const double *v, double *out)
 {
     int64_t i;
     int rc = bg_check_points(npts, ndesigns, coef, design, v);
     if (rc != BG_OK || npts == 0) return rc;
-    if (re == NULL || im == NULL) return BG_ERR_NULL;
+    if (out == NULL) return BG_ERR_NULL;
     for (i = 0; i < npts; ++i) {
-        double a[5];
-        bg_polynomial(coef + design[i] * BG_WHIPPLE_N_COEFFICIENTS, v[i], a);
-        rc = bg_quartic_roots(a, re + 4 * i, im + 4 * i);
-        if (rc != 0) return BG_ERR_DOMAIN;
+        rc = bg_roots(coef + design[i] * BG_WHIPPLE_N_COEFFICIENTS, v[i], out + 8 * i);
+        if (rc != BG_OK) return rc;
     }
     return BG_OK;
 }
@@ -1721,6 +2103,69 @@ int bg_whipple_is_stable(int64_t npts, int64_t ndesigns, const double *coef,
     if (out == NULL) return BG_ERR_NULL;
     for (i = 0; i < npts; ++i) {
         out[i] = (unsigned char) bg_stable(coef + design[i] * BG_WHIPPLE_N_COEFFICIENTS, v[i]);
+    }
+    return BG_OK;
+}
+
+/* ---- grid entry points: point i of a ndesigns x nv grid is (design i / nv, speed i % nv);
+   they compute points first .. first + count - 1 into out[0 ..], so callers can split a sweep
+   into chunks (and threads) without index arrays. ------------------------------------------ */
+
+static int bg_check_grid(int64_t ndesigns, const double *coef, int64_t nv, const double *v,
+                         int64_t first, int64_t count)
+{
+    int64_t i;
+    if (ndesigns < 0 || nv < 0 || first < 0 || count < 0) return BG_ERR_SIZE;
+    if (count == 0) return BG_OK;
+    if (coef == NULL || v == NULL) return BG_ERR_NULL;
+    if (ndesigns == 0 || nv == 0 || first > ndesigns * nv - count) return BG_ERR_INDEX;
+    if (!bg_finite(coef, ndesigns * BG_WHIPPLE_N_COEFFICIENTS)) return BG_ERR_NONFINITE;
+    for (i = 0; i < ndesigns; ++i) {
+        if (!(coef[i * BG_WHIPPLE_N_COEFFICIENTS] > 0.0)) return BG_ERR_DOMAIN;
+    }
+    if (!bg_finite(v, nv)) return BG_ERR_NONFINITE;
+    return BG_OK;
+}
+
+int bg_whipple_charpoly_grid(int64_t ndesigns, const double *coef, int64_t nv, const double *v,
+                             int64_t first, int64_t count, double *out)
+{
+    int64_t i;
+    int rc = bg_check_grid(ndesigns, coef, nv, v, first, count);
+    if (rc != BG_OK || count == 0) return rc;
+    if (out == NULL) return BG_ERR_NULL;
+    for (i = 0; i < count; ++i) {
+        int64_t j = first + i;
+        bg_polynomial(coef + (j / nv) * BG_WHIPPLE_N_COEFFICIENTS, v[j % nv], out + 5 * i);
+    }
+    return BG_OK;
+}
+
+int bg_whipple_eigenvalues_grid(int64_t ndesigns, const double *coef, int64_t nv, const double *v,
+                                int64_t first, int64_t count, double *out)
+{
+    int64_t i;
+    int rc = bg_check_grid(ndesigns, coef, nv, v, first, count);
+    if (rc != BG_OK || count == 0) return rc;
+    if (out == NULL) return BG_ERR_NULL;
+    for (i = 0; i < count; ++i) {
+        int64_t j = first + i;
+        rc = bg_roots(coef + (j / nv) * BG_WHIPPLE_N_COEFFICIENTS, v[j % nv], out + 8 * i);
+        if (rc != BG_OK) return rc;
+    }
+    return BG_OK;
+}
+
+int bg_whipple_is_stable_grid(int64_t ndesigns, const double *coef, int64_t nv, const double *v,
+                              int64_t first, int64_t count, unsigned char *out)
+{
+    int64_t i;
+    int rc = bg_check_grid(ndesigns, coef, nv, v, first, count);
+    if (rc != BG_OK || count == 0) return rc;
+    if (out == NULL) return BG_ERR_NULL;
+    for (i = 0; i < count; ++i) {
+        int64_t j = first + i;
+        out[i] = (unsigned char) bg_stable(coef + (j / nv) * BG_WHIPPLE_N_COEFFICIENTS, v[j % nv]);
     }
     return BG_OK;
 }

@@ -69,15 +69,26 @@ int bg_whipple_coefficients(int64_t n, const double *p, double *coef);
 
 /* For npts points: design index design[i] in [0, ndesigns) into coef, speed v[i] (m/s).
    charpoly: out npts x 5 (a0 ... a4).
-   eigenvalues: re, im npts x 4, sorted by real part then imaginary part.
+   eigenvalues: out npts x 4 x 2 (re, im interleaved: the layout of C99 double complex),
+   sorted by real part then imaginary part.
    is_stable: out[i] = 1 when every eigenvalue has negative real part (Lienard-Chipart), else 0;
    marginal cases (a boundary speed, v = 0) are not stable. */
 int bg_whipple_charpoly(int64_t npts, int64_t ndesigns, const double *coef,
                         const int64_t *design, const double *v, double *out);
 int bg_whipple_eigenvalues(int64_t npts, int64_t ndesigns, const double *coef,
-                           const int64_t *design, const double *v, double *re, double *im);
+                           const int64_t *design, const double *v, double *out);
 int bg_whipple_is_stable(int64_t npts, int64_t ndesigns, const double *coef,
                          const int64_t *design, const double *v, unsigned char *out);
+
+/* The same on a grid: point j of ndesigns x nv is design j / nv at speed v[j % nv]; these
+   compute points first .. first + count - 1 into out (out[0] is point first), so a sweep can be
+   split into chunks and threads with no index arrays. */
+int bg_whipple_charpoly_grid(int64_t ndesigns, const double *coef, int64_t nv, const double *v,
+                             int64_t first, int64_t count, double *out);
+int bg_whipple_eigenvalues_grid(int64_t ndesigns, const double *coef, int64_t nv, const double *v,
+                                int64_t first, int64_t count, double *out);
+int bg_whipple_is_stable_grid(int64_t ndesigns, const double *coef, int64_t nv, const double *v,
+                              int64_t first, int64_t count, unsigned char *out);
 
 /* Closed-form boundaries of n designs (speeds v > 0, m/s):
    weave[2 i], weave[2 i + 1]: speeds where a complex pair crosses the imaginary axis
