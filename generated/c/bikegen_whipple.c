@@ -2127,6 +2127,21 @@ static int bg_check_grid(int64_t ndesigns, const double *coef, int64_t nv, const
     return BG_OK;
 }
 
+/* Visit points first .. first + count - 1 in order: i counts outputs, c is the design's
+   coefficients, k the speed index (no division per point). */
+#define BG_GRID_LOOP(BODY)                                                   \
+    {                                                                        \
+        int64_t d = first / nv, k = first % nv;                              \
+        const double *c = coef + d * BG_WHIPPLE_N_COEFFICIENTS;              \
+        for (i = 0; i < count; ++i) {                                        \
+            BODY;                                                            \
+            if (++k == nv) {                                                 \
+                k = 0;                                                       \
+                c += BG_WHIPPLE_N_COEFFICIENTS;                              \
+            }                                                                \
+        }                                                                    \
+    }
+
 int bg_whipple_charpoly_grid(int64_t ndesigns, const double *coef, int64_t nv, const double *v,
                              int64_t first, int64_t count, double *out)
 {
@@ -2134,10 +2149,7 @@ int bg_whipple_charpoly_grid(int64_t ndesigns, const double *coef, int64_t nv, c
     int rc = bg_check_grid(ndesigns, coef, nv, v, first, count);
     if (rc != BG_OK || count == 0) return rc;
     if (out == NULL) return BG_ERR_NULL;
-    for (i = 0; i < count; ++i) {
-        int64_t j = first + i;
-        bg_polynomial(coef + (j / nv) * BG_WHIPPLE_N_COEFFICIENTS, v[j % nv], out + 5 * i);
-    }
+    BG_GRID_LOOP(bg_polynomial(c, v[k], out + 5 * i))
     return BG_OK;
 }
 
@@ -2148,11 +2160,7 @@ int bg_whipple_eigenvalues_grid(int64_t ndesigns, const double *coef, int64_t nv
     int rc = bg_check_grid(ndesigns, coef, nv, v, first, count);
     if (rc != BG_OK || count == 0) return rc;
     if (out == NULL) return BG_ERR_NULL;
-    for (i = 0; i < count; ++i) {
-        int64_t j = first + i;
-        rc = bg_roots(coef + (j / nv) * BG_WHIPPLE_N_COEFFICIENTS, v[j % nv], out + 8 * i);
-        if (rc != BG_OK) return rc;
-    }
+    BG_GRID_LOOP(if ((rc = bg_roots(c, v[k], out + 8 * i)) != BG_OK) return rc)
     return BG_OK;
 }
 
@@ -2163,10 +2171,7 @@ int bg_whipple_is_stable_grid(int64_t ndesigns, const double *coef, int64_t nv, 
     int rc = bg_check_grid(ndesigns, coef, nv, v, first, count);
     if (rc != BG_OK || count == 0) return rc;
     if (out == NULL) return BG_ERR_NULL;
-    for (i = 0; i < count; ++i) {
-        int64_t j = first + i;
-        out[i] = (unsigned char) bg_stable(coef + (j / nv) * BG_WHIPPLE_N_COEFFICIENTS, v[j % nv]);
-    }
+    BG_GRID_LOOP(out[i] = (unsigned char) bg_stable(c, v[k]))
     return BG_OK;
 }
 
