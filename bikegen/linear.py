@@ -292,6 +292,29 @@ def stable_intervals(coef):
     return [(lo, hi) for lo, hi, ok in zip(cuts, highs, stable) if ok]
 
 
+def stable_width(coef, vmax):
+    """Total length of the speed intervals in (0, vmax) where each design (rows of ``coef``) is
+    asymptotically stable -- the closed-form cut points of :func:`stable_intervals`,
+    vectorized over designs."""
+    c = np.atleast_2d(np.asarray(coef, dtype=np.float64))
+    n = c.shape[0]
+    x1, x2 = _quadratic_roots(c[:, _I["r4"]], c[:, _I["r2"]], c[:, _I["r0"]])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x3 = np.where(c[:, _I["d3"]] != 0, -c[:, _I["d1"]] / c[:, _I["d3"]], np.nan)
+        x4 = np.where(c[:, _I["e2"]] != 0, -c[:, _I["e0"]] / c[:, _I["e2"]], np.nan)
+    xs = np.stack([x1, x2, x3, x4], axis=1)
+    with np.errstate(invalid="ignore"):
+        cuts = np.sqrt(np.where(xs > 0, xs, np.nan))
+    cuts = np.where(cuts < vmax, cuts, np.nan)
+    cuts = np.concatenate([np.zeros((n, 1)), np.sort(cuts, axis=1), np.full((n, 1), float(vmax))],
+                          axis=1)
+    cuts = np.sort(np.where(np.isnan(cuts), vmax, cuts), axis=1)   # NaN -> empty gaps at vmax
+    lo, hi = cuts[:, :-1], cuts[:, 1:]
+    mid = 0.5 * (lo + hi)
+    ok = lienard_chipart(c[:, None, :], mid) & (hi > lo)
+    return np.sum(np.where(ok, hi - lo, 0.0), axis=1)
+
+
 def inverse2(M):
     """Inverse of (..., 2, 2) matrices in closed form."""
     det = M[..., 0, 0] * M[..., 1, 1] - M[..., 0, 1] * M[..., 1, 0]

@@ -59,3 +59,41 @@ def eigenvalues_vs_speed(speeds, eig, boundaries=None, title=None, path=None):
     if path is not None:
         fig.savefig(path, dpi=130)
     return fig
+
+
+def stability_map(xs, ys, width, xname, yname, vmax, path=None, mark=None, title=None):
+    """Image of the stable-speed-range width over two parameters (closed-form boundaries)."""
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(7, 5.5))
+    im = ax.pcolormesh(xs, ys, width, shading="auto", cmap="viridis", vmin=0, vmax=vmax)
+    fig.colorbar(im, ax=ax, label=f"width of the stable speed range in (0, {vmax:g}) m/s")
+    if (width > 0).any() and (width == 0).any():
+        ax.contour(xs, ys, (width > 0).astype(float), levels=[0.5], colors="w", linewidths=0.8)
+    if mark is not None:
+        ax.plot(*mark, "r+", ms=12, mew=2, label="this bicycle")
+        ax.legend(loc="upper right", fontsize=9)
+    ax.set_xlabel(xname)
+    ax.set_ylabel(yname)
+    ax.set_title(title or "stability map")
+    fig.tight_layout()
+    if path is not None:
+        fig.savefig(path, dpi=130)
+    return fig
+
+
+def roll_steer(t, roll, steer, title=None, path=None):
+    """Roll and steer angles (degrees) versus time."""
+    plt = _pyplot()
+    fig, (a1, a2) = plt.subplots(2, 1, sharex=True, figsize=(7.5, 5))
+    a1.plot(t, np.degrees(roll))
+    a2.plot(t, np.degrees(steer))
+    a1.set_ylabel("roll (deg)")
+    a2.set_ylabel("steer (deg)")
+    a2.set_xlabel("time (s)")
+    a1.set_title(title or "")
+    for a in (a1, a2):
+        a.grid(alpha=0.3)
+    fig.tight_layout()
+    if path is not None:
+        fig.savefig(path, dpi=130)
+    return fig
