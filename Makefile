@@ -40,8 +40,13 @@ $(BUILD)/test_whipple: tests/c/test_whipple.c $(GEN_C)
 	mkdir -p $(BUILD)
 	$(CC) $(CSTRICT) -O2 -Igenerated/c -o $@ tests/c/test_whipple.c generated/c/bikegen_whipple.c -lm
 
-test-c: $(STAMP) $(BUILD)/test_whipple
+$(BUILD)/weave_speed: examples/c/weave_speed.c $(GEN_C)
+	mkdir -p $(BUILD)
+	$(CC) $(CSTRICT) -O2 -Igenerated/c -o $@ examples/c/weave_speed.c generated/c/bikegen_whipple.c -lm
+
+test-c: $(STAMP) $(BUILD)/test_whipple $(BUILD)/weave_speed
 	$(PY) tests/c/reference_input.py | $(BUILD)/test_whipple
+	$(BUILD)/weave_speed
 
 test-py: lib
 	$(PY) -m pytest -q
