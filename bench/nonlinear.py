@@ -404,6 +404,10 @@ def _run(table, quick, wnl, timeit):
     table.add(g1, f"state_derivatives, single call, parameters(p) ({backend})", "per call",
               timeit(lambda: wnl.state_derivatives(P, Q0, U0), repeat=5, number=2000), 1,
               ref=_ref(t_single))
+    if backend == "c":
+        fast = wnl.rhs(P)
+        table.add(g1, "whipple_nonlinear.rhs(p), single call (C)", "per call",
+                  timeit(lambda: fast(Q0, U0), repeat=5, number=5000), 1, ref=_ref(t_single))
     table.add(g1, "state_derivatives, single call, p a dict", "per call",
               timeit(lambda: wnl.state_derivatives(p, Q0, U0), repeat=5, number=500), 1,
               ref=_ref(t_single))

@@ -367,6 +367,36 @@ class NonlinearModel:
         u, udot = self._point(r["q"], r["u_ind"], pt, tt, backend)
         return u.reshape(shape + (8,)), udot.reshape(shape + (8,))
 
+    def rhs(self, p, torques=None):
+        """A fast single-state right-hand side for loops (controllers, custom integrators):
+        returns ``f(q, u_ind) -> (qdot, udot)`` for one design and constant torques, with the
+        parameters validated once and the C buffers allocated once (C backend only)."""
+        if self.backend(None) != "c":
+            raise RuntimeError("rhs() needs the compiled kernels; use state_derivatives()")
+        P = self._validate(p)
+        if P.shape != ():
+            raise ValueError(f"parameters: rhs() takes one design, got shape {P.shape}")
+        pt = np.ascontiguousarray(P.table, dtype=np.float64)
+        tt = (np.zeros((0, 3)) if torques is None
+              else np.ascontiguousarray(_array("torques", torques, 3).reshape(1, 3)))
+        q_buf, ui_buf = np.zeros(8), np.zeros(3)
+        u_out, ud_out = np.empty(8), np.empty(8)
+        fn = self._c("state_derivatives")
+        args = (_p(q_buf), _p(ui_buf), 1, _p(pt), tt.shape[0], _p(tt), _p(u_out), _p(ud_out))
+        check = self._check
+        copyto = np.copyto
+
+        def f(q, u_ind):
+            copyto(q_buf, q)
+            copyto(ui_buf, u_ind)
+            rc = fn(1, *args)
+            if rc:
+                check(rc, "state_derivatives")
+            return u_out.copy(), ud_out.copy()
+
+        f.parameters, f.torques = P, tt      # keep the buffers' owners alive
+        return f
+
     def equations(self, p, q, u, torques=None, backend=None):
         backend, P, pt, r, shape = self._setup(p, backend, q=(q, 8), u=(u, 8),
                                                torques=(torques, 3))

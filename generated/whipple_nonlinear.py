@@ -5013,6 +5013,15 @@ def state_derivatives(p, q, u_ind, torques=None, backend=None):
     return _MODEL.state_derivatives(p, q, u_ind, torques, backend)
 
 
+def rhs(p, torques=None):
+    """A fast single-state right-hand side ``f(q, u_ind) -> (qdot, udot)`` (each (8,)) for one
+    design and constant torques (3,), for loops where per-call overhead matters (C backend;
+    parameters validated once, buffers allocated once). q (8,) and u_ind (3,) as in
+    :func:`state_derivatives`; inputs are not re-validated, the C kernel still rejects
+    non-finite values with an error."""
+    return _MODEL.rhs(p, torques)
+
+
 def equations(p, q, u, torques=None, backend=None):
     """The pieces of the equations at (q, u): dict with M (..., 8, 8), F (..., 8), A (..., 5, 8),
     Adu (..., 5) = (dA/dt) u."""

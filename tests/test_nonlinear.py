@@ -475,3 +475,24 @@ def test_release_figure(tmp_path):
     assert "falls" in falls.get_label() and "falls" not in stable.get_label()
     y = np.abs(stable.get_ydata())
     assert y[-50:].max() < 0.2 * y.max()
+
+
+def test_fast_single_state_rhs_equals_state_derivatives():
+    """whipple_nonlinear.rhs(p) gives bit-identical results to state_derivatives, keeps no
+    state between calls, and still rejects non-finite input."""
+    import generated.whipple_nonlinear as wn
+    p = wn.parameters(wn.benchmark_parameters())
+    f = wn.rhs(p, torques=[0.0, 0.1, -0.2])
+    rng = np.random.default_rng(3)
+    for _ in range(5):
+        q = wn.configuration(p, roll=rng.uniform(-0.3, 0.3), steer=rng.uniform(-0.3, 0.3))
+        ui = rng.normal(size=3) + np.array([0.0, -15.0, 0.0])
+        a = f(q, ui)
+        b = wn.state_derivatives(p, q, ui, torques=[0.0, 0.1, -0.2])
+        np.testing.assert_array_equal(a[0], b[0])
+        np.testing.assert_array_equal(a[1], b[1])
+    bad = q.copy()
+    bad[3] = np.nan
+    with pytest.raises(Exception, match="state_derivatives"):
+        f(bad, ui)
+    np.testing.assert_array_equal(f(q, ui)[1], b[1])
