@@ -22,7 +22,7 @@ import importlib
 VERDICTS = ("holds", "typo", "wrong", "not-reproducible", "needs-assumption", "unverifiable")
 
 #: Checking modules, in ledger order.
-DOCUMENTS = ("derive.claims.paper",)
+DOCUMENTS = ("derive.claims.paper", "derive.claims.thesis")
 
 
 @dataclasses.dataclass
