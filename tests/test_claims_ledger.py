@@ -1,0 +1,68 @@
+"""The ledger as a whole: every required id is present, verdicts are from the fixed list, each
+row names a test that exists, and the JSON and Markdown agree."""
+
+import ast
+import json
+import pathlib
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+LEDGER = json.loads((ROOT / "generated" / "claims.json").read_text())["claims"]
+VERDICTS = ("holds", "typo", "wrong", "not-reproducible", "needs-assumption", "unverifiable")
+
+REQUIRED = (
+    [f"thesis:(2.{k})" for k in range(1, 8)] + [f"thesis:(3.{k})" for k in range(1, 13)]
+    + ["thesis:A." + x for x in ("M", "C", "K", "T", "F-lambda-lambda", "F-lambda-y",
+                                 "F-lambda-z", "nu")]
+    + ["thesis:B." + x for x in ("alpha", "beta", "gamma", "delta", "epsilon", "r4", "r2", "r0")]
+    + ["thesis:C." + x for x in ("alpha", "beta", "delta", "epsilon", "delta-wheels",
+                                 "epsilon-wheels")]
+    + ["thesis:" + x for x in ("3.1.1-fact", "3.1.1-remark", "3.1.2-crossings",
+                               "3.1.2-sign-changes", "3.2-never-stable", "3.2-delta-wheels",
+                               "3.2-epsilon-positive")]
+    + [f"paper:({k})" for k in range(1, 28) if k != 9] + ["paper:(9a)", "paper:(9b)"]
+    + ["paper:" + x for x in ("A.a3", "A.a4", "A.matrix", "A.transfer-function", "A.z1", "A.z2",
+                              "omega0", "b2", "stability-condition", "k", "crossover", "dipole",
+                              "fig8-small", "fig8-large", "sec5-stable")]
+)
+
+
+def test_required_ids_present_and_unique():
+    ids = [c["id"] for c in LEDGER]
+    assert len(ids) == len(set(ids))
+    missing = [r for r in REQUIRED if r not in ids]
+    assert not missing
+    assert "paper:(9)" not in ids
+
+
+@pytest.mark.parametrize("claim", LEDGER, ids=lambda c: c["id"])
+def test_row_is_well_formed(claim):
+    assert claim["verdict"] in VERDICTS
+    for key in ("id", "source", "where", "statement", "verdict", "correct", "test"):
+        assert key in claim
+    assert claim["statement"].strip()
+    if claim["verdict"] in ("typo", "wrong"):
+        assert claim["correct"].strip(), "a wrong or mistyped claim must give the correct form"
+
+
+def _functions(path):
+    tree = ast.parse(path.read_text())
+    return {n.name for n in ast.walk(tree) if isinstance(n, ast.FunctionDef)}
+
+
+def test_every_row_names_an_existing_test():
+    cache = {}
+    for claim in LEDGER:
+        file, _, name = claim["test"].partition("::")
+        name = name.split("[")[0]
+        path = ROOT / file
+        assert path.is_file(), claim["id"]
+        funcs = cache.setdefault(file, _functions(path))
+        assert name in funcs, f"{claim['id']}: {claim['test']}"
+
+
+def test_markdown_lists_every_claim():
+    md = (ROOT / "generated" / "CLAIMS.md").read_text()
+    for claim in LEDGER:
+        assert f"`{claim['id']}`" in md
