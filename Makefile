@@ -38,7 +38,7 @@ derive-check: $(STAMP)
 
 $(BUILD)/test_whipple: tests/c/test_whipple.c $(GEN_C)
 	mkdir -p $(BUILD)
-	$(CC) $(CSTRICT) -O2 -Igenerated/c -o $@ tests/c/test_whipple.c generated/c/bikegen_whipple.c -lm
+	$(CC) $(CSTRICT) -O2 -Igenerated/c -Itests/c -o $@ tests/c/test_whipple.c generated/c/bikegen_whipple.c -lm
 
 $(BUILD)/weave_speed: examples/c/weave_speed.c $(GEN_C)
 	mkdir -p $(BUILD)
@@ -68,7 +68,7 @@ bench: lib $(BENCH_STAMP)
 SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g
 $(BUILD)/test_whipple_san: tests/c/test_whipple.c $(GEN_C)
 	mkdir -p $(BUILD)
-	$(CC) $(CSTRICT) -O1 $(SAN) -Igenerated/c -o $@ tests/c/test_whipple.c generated/c/bikegen_whipple.c -lm
+	$(CC) $(CSTRICT) -O1 $(SAN) -Igenerated/c -Itests/c -o $@ tests/c/test_whipple.c generated/c/bikegen_whipple.c -lm
 
 $(BUILD)/test_whipple_nonlinear_san: tests/c/test_whipple_nonlinear.c generated/c/bikegen_whipple_nonlinear.c
 	mkdir -p $(BUILD)

@@ -14,17 +14,7 @@
 #include <stdio.h>
 #include <string.h>
 
-static int passed = 0, failed = 0;
-
-static void check(int ok, const char *what, double got, double want)
-{
-    if (ok) {
-        ++passed;
-    } else {
-        ++failed;
-        printf("FAIL %s: got %.17g want %.17g\n", what, got, want);
-    }
-}
+#include "check.h"
 
 static int close_rel(double got, double want)
 {

@@ -12,17 +12,7 @@
 #include <math.h>
 #include <stdio.h>
 
-static int passed = 0, failed = 0;
-
-static void check(int ok, const char *what, double got, double want)
-{
-    if (ok) {
-        ++passed;
-    } else {
-        ++failed;
-        printf("FAIL %s: got %.17g want %.17g\n", what, got, want);
-    }
-}
+#include "check.h"
 
 static int close_rel(double got, double want, double rtol, double atol)
 {

@@ -21,17 +21,7 @@
 #include <stdio.h>
 #include <string.h>
 
-static int passed = 0, failed = 0;
-
-static void check(int ok, const char *what, double got, double want)
-{
-    if (ok) {
-        ++passed;
-    } else {
-        ++failed;
-        printf("FAIL %s: got %.17g want %.17g\n", what, got, want);
-    }
-}
+#include "check.h"
 
 /* (roll, steer, roll rate, steer rate)' at upright + x, rear wheel rate u6. */
 static int reduced(const double *p, const double x[4], double u6, double out[4])
