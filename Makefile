@@ -74,11 +74,17 @@ $(BUILD)/test_whipple_nonlinear_san: tests/c/test_whipple_nonlinear.c generated/
 	mkdir -p $(BUILD)
 	$(CC) $(CSTRICT) -O1 $(SAN) -Igenerated/c -o $@ tests/c/test_whipple_nonlinear.c generated/c/bikegen_whipple_nonlinear.c -lm
 
-sanitize: $(STAMP) $(BUILD)/test_whipple_san $(BUILD)/test_whipple $(BUILD)/test_whipple_nonlinear_san $(BUILD)/test_whipple_nonlinear
+$(BUILD)/test_plant_san: tests/c/test_plant.c generated/c/bikegen_plant.c
+	mkdir -p $(BUILD)
+	$(CC) $(CSTRICT) -O1 $(SAN) -Igenerated/c -o $@ tests/c/test_plant.c generated/c/bikegen_plant.c -lm
+
+sanitize: $(STAMP) $(BUILD)/test_whipple_san $(BUILD)/test_whipple $(BUILD)/test_whipple_nonlinear_san $(BUILD)/test_whipple_nonlinear $(BUILD)/test_plant_san $(BUILD)/test_plant
 	$(PY) tests/c/reference_input.py | $(BUILD)/test_whipple_san
 	$(PY) tests/c/reference_input.py | valgrind -q --error-exitcode=3 --leak-check=full $(BUILD)/test_whipple
 	$(PY) tests/c/reference_input.py | $(BUILD)/test_whipple_nonlinear_san
 	$(PY) tests/c/reference_input.py | valgrind -q --error-exitcode=3 --leak-check=full $(BUILD)/test_whipple_nonlinear
+	$(BUILD)/test_plant_san
+	valgrind -q --error-exitcode=3 --leak-check=full $(BUILD)/test_plant
 
 clean:
 	rm -rf build out .pytest_cache

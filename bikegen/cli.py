@@ -3,6 +3,7 @@
     bikegen bikes
     bikegen boundaries --bike NAME_OR_FILE
     bikegen eig --bike NAME_OR_FILE --speeds 0:10:1001 [--plot out.png] [--csv out.csv]
+    bikegen sensitivity --bike NAME_OR_FILE [--by weave|capsize|max] [--top N]
     bikegen map --bike NAME_OR_FILE --vary c=-0.05:0.2:200 --vary lam=0:0.6:200 [--vmax 10] --plot map.png
     bikegen simulate --bike NAME_OR_FILE --speed 5 --roll-rate 0.5 --duration 10 [--plot] [--csv]
     bikegen simulate --model rocking --amplitude 0.05 [--plot]
@@ -209,6 +210,11 @@ def build_parser():
     s.add_argument("--plot")
     s.add_argument("--csv")
     s.set_defaults(func=cmd_eig)
+    s = sub.add_parser("sensitivity", help="ranked sensitivities of the weave and capsize speeds")
+    s.add_argument("--bike", default="benchmark")
+    s.add_argument("--by", choices=("weave", "capsize", "max"), default="weave")
+    s.add_argument("--top", type=int)
+    s.set_defaults(func=cmd_sensitivity)
     s = sub.add_parser("map", help="stability map over two parameters")
     s.add_argument("--bike", default="benchmark")
     s.add_argument("--vary", action="append", default=[], metavar="NAME=start:stop:count")
@@ -231,6 +237,18 @@ def build_parser():
     s.add_argument("--verdict", help="also list the claims with this verdict")
     s.set_defaults(func=cmd_claims)
     return ap
+
+
+def cmd_sensitivity(args):
+    from . import sensitivity
+    rows = sensitivity.table(_bike(args.bike), by=args.by)
+    if args.top is not None:
+        if args.top < 1:
+            raise UserError(f"--top must be at least 1, got {args.top}")
+        rows = rows[:args.top]
+    print(f"boundary-speed sensitivities of {args.bike}, ranked by |elasticity| ({args.by}); "
+          "elasticity = (p / v) dv/dp")
+    print("\n".join(sensitivity.format_table(rows)))
 
 
 def main(argv=None):

@@ -48,6 +48,7 @@ TARGETS = (
     "derive.target_plant",
     "derive.target_claims",
     "derive.target_nonlinear",
+    "derive.target_whipple_sensitivity",
 )
 
 

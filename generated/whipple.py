@@ -1319,3 +1319,20 @@ def boundaries(p, backend=None):
     may be inf).
     """
     return _MODEL.boundaries(p, backend)
+
+
+# -- parameter sensitivities: bikegen/sensitivity.py, kernels in generated/whipple_sensitivity.py
+def sensitivities(p, backend=None):
+    """Gradients of the weave and capsize speeds with respect to the 26 parameters (CasADi AD
+    and implicit differentiation): dict 'weave' (..., 2, 26), 'capsize' (..., 1, 26) in (m/s)
+    per unit of the parameter, NaN where the speed is NaN, elasticities, 'parameters'. See
+    :func:`bikegen.sensitivity.sensitivities`."""
+    from bikegen import sensitivity
+    return sensitivity.sensitivities(p, backend=backend)
+
+
+def eigenvalue_sensitivities(p, v, backend=None):
+    """ds/dp of the eigenvalues of :func:`eigenvalues`: complex, shape (..., 4, 26), (1/s) per
+    unit of the parameter. See :func:`bikegen.sensitivity.eigenvalue_sensitivities`."""
+    from bikegen import sensitivity
+    return sensitivity.eigenvalue_sensitivities(p, v, backend=backend)
