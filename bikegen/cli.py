@@ -80,9 +80,15 @@ def cmd_eig(args):
     speeds = parse_range(args.speeds, "--speeds")
     eig = modes.track(whipple.eigenvalues(p, speeds))
     names = modes.label(eig)
+    vectors = modes.eigenvectors(whipple.state_space(p, speeds)[0], eig) if args.vectors else None
     if args.csv:
         header = ["v"] + [f"{n}_{k}_{part}" for k, n in enumerate(names) for part in ("re", "im")]
         cols = [speeds] + [f(eig[:, k]) for k in range(4) for f in (np.real, np.imag)]
+        if vectors is not None:
+            header += [f"{n}_{k}_{dof}_{part}" for k, n in enumerate(names)
+                       for dof in ("roll", "steer") for part in ("re", "im")]
+            cols += [f(vectors[:, k, j]) for k in range(4) for j in range(2)
+                     for f in (np.real, np.imag)]
         np.savetxt(args.csv, np.column_stack(cols), delimiter=",", header=",".join(header),
                    comments="")
         print(f"wrote {args.csv}")
@@ -92,8 +98,13 @@ def cmd_eig(args):
                                    path=args.plot)
         print(f"wrote {args.plot}")
     if not args.csv and not args.plot:
-        for v, row in zip(speeds, eig):
-            print(f"{v:9.4f}  " + "  ".join(f"{z.real:+.6f}{z.imag:+.6f}j" for z in row))
+        print(f"{'v':>9}  " + "  ".join(f"{n:>22}" for n in names))
+        for i, (v, row) in enumerate(zip(speeds, eig)):
+            print(f"{v:9.4f}  " + "  ".join(f"{z.real:+.6f}{z.imag:+.6f}j".rjust(22) for z in row))
+            if vectors is not None:
+                print(f"{'':9}  " + "  ".join(
+                    f"steer/roll {vectors[i, k, 1] / vectors[i, k, 0]:+.3f}".rjust(22)
+                    if abs(vectors[i, k, 0]) > 1e-12 else "roll 0".rjust(22) for k in range(4)))
 
 
 def _vary(spec, names):
@@ -207,6 +218,8 @@ def build_parser():
     s = sub.add_parser("eig", help="eigenvalues versus speed, modes followed and named")
     s.add_argument("--bike", default="benchmark")
     s.add_argument("--speeds", default="0:10:101")
+    s.add_argument("--vectors", action="store_true",
+                   help="also the eigenvectors' roll and steer components (mode shapes)")
     s.add_argument("--plot")
     s.add_argument("--csv")
     s.set_defaults(func=cmd_eig)

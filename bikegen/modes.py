@@ -38,3 +38,19 @@ def label(tracked):
         a, b = sorted(real, key=lambda k: abs(last[k].real))
         names[a], names[b] = "capsize", "castering"
     return names
+
+
+def eigenvectors(A, eig):
+    """Roll and steer components (m, 4, 2) of the eigenvectors of state matrices A (m, 4, 4)
+    for the eigenvalues ``eig`` (m, 4) (e.g. tracked ones), each scaled so that its larger
+    component is 1 (mode shapes; the rate components are the eigenvalue times these)."""
+    A = np.asarray(A)
+    w, V = np.linalg.eig(A)
+    out = np.empty(eig.shape + (2,), dtype=complex)
+    for i in range(eig.shape[0]):
+        for k in range(4):
+            j = int(np.argmin(np.abs(w[i] - eig[i, k])))
+            x = V[i, :2, j]
+            big = x[np.argmax(np.abs(x))]
+            out[i, k] = x / big if big != 0 else x
+    return out

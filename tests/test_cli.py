@@ -110,3 +110,28 @@ def test_bad_parameter_file_is_one_line(capsys, tmp_path):
     f.write_text("w = 1.0\n")
     rc, out, err = run(capsys, "boundaries", "--bike", str(f))
     assert rc == 2 and "missing parameter(s)" in err and "Traceback" not in err
+
+
+def test_eig_vectors_are_mode_shapes(capsys, tmp_path):
+    """--vectors: each (roll, steer) shape x with its eigenvalue s satisfies
+    (M s^2 + v C1 s + g K0 + v^2 K2) x = 0 (relative residual 1e-9)."""
+    csv = tmp_path / "eig.csv"
+    rc, _, _ = run(capsys, "eig", "--speeds", "0.5:9.5:7", "--vectors", "--csv", str(csv))
+    assert rc == 0
+    header = csv.read_text().splitlines()[0].split(",")
+    data = np.loadtxt(csv, delimiter=",", skiprows=1)
+    p = whipple.benchmark_parameters()
+    M, C1, K0, K2 = whipple.canonical(p)
+    col = {h: k for k, h in enumerate(header)}
+    for row in data:
+        v = row[0]
+        for k in range(4):
+            name = [h for h in header if h.endswith(f"_{k}_re") and h.count("_") == 2][0]
+            s = row[col[name]] + 1j * row[col[name[:-2] + "im"]]
+            base = name[:-3]
+            x = np.array([row[col[f"{base}_roll_re"]] + 1j * row[col[f"{base}_roll_im"]],
+                          row[col[f"{base}_steer_re"]] + 1j * row[col[f"{base}_steer_im"]]])
+            Q = M * s**2 + v * C1 * s + p["g"] * K0 + v**2 * K2
+            scale = np.abs(M).max() * abs(s)**2 + np.abs(C1).max() * v * abs(s) \
+                + np.abs(p["g"] * K0 + v**2 * K2).max()
+            assert np.abs(Q @ x).max() <= 1e-9 * scale * np.abs(x).max()

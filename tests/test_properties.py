@@ -66,3 +66,33 @@ def test_boundaries_are_sign_changes(seed):
         for v in ([lo * (1 - 1e-7)] if lo > 0 else []) + ([hi * (1 + 1e-7)] if math.isfinite(hi) else []):
             if not inside(v):
                 assert not whipple.is_stable(p, v)
+
+
+garbage = st.one_of(
+    st.just(float("nan")), st.just(float("inf")), st.just(-float("inf")),
+    st.floats(max_value=-1e-9, allow_nan=False, allow_infinity=False),   # negative sizes
+    st.text(max_size=3), st.none(), st.complex_numbers(allow_nan=False, min_magnitude=1e-3),
+    st.lists(st.floats(0.1, 1.0), min_size=2, max_size=3).map(lambda x: [x, [1.0]]),
+)
+#: names for which any negative value is invalid (sizes, masses, inertia moments)
+NON_NEGATIVE = ("w", "rR", "rF", "mR", "mB", "mH", "mF", "IRxx", "IRyy", "IFxx", "IFyy",
+                "IBxx", "IByy", "IBzz", "IHxx", "IHyy", "IHzz", "g")
+
+
+@settings(max_examples=300, deadline=None)
+@given(seed=seeds, name=st.sampled_from(NON_NEGATIVE), value=garbage,
+       kernel=st.sampled_from(["eigenvalues", "is_stable", "charpoly", "boundaries", "canonical"]))
+def test_garbage_is_refused_never_answered(seed, name, value, kernel):
+    """Bad values (NaN, inf, negative sizes, strings, None, complex, ragged) are refused with a
+    ValueError or TypeError that names the parameter -- never answered with NaN."""
+    p = random_bicycle(random.Random(seed))
+    p[name] = value
+    fn = getattr(whipple, kernel)
+    args = (p,) if kernel in ("boundaries", "canonical") else (p, 3.0)
+    try:
+        fn(*args)
+    except (ValueError, TypeError) as exc:
+        text = str(exc)
+        assert repr(name) in text or name in text
+    else:
+        raise AssertionError(f"{name}={value!r} was accepted")
