@@ -38,7 +38,7 @@ kernels = Extension(
     "bikegen._kernels",
     sources=sorted(glob.glob("generated/c/*.c")),
     include_dirs=["generated/c"],
-    extra_compile_args=["-std=c99", "-O3", "-ffp-contract=off"],
+    extra_compile_args=["-std=c99", "-O3", "-ffp-contract=off", "-fno-math-errno"],
     py_limited_api=False,
 )
 

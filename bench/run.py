@@ -86,9 +86,15 @@ def sweep(table, n_designs, n_speeds, quick):
     A = np.ascontiguousarray(A.reshape(-1, 4, 4)[:sub])
     t_np = table.add(group, "numpy.linalg.eigvals, prebuilt (N,4,4)", "per point",
                      timeit(lambda: np.linalg.eigvals(A), repeat=3), sub)
-    table.add(group, "whipple.eigenvalues (C)", "per point",
+    eig_buf = np.empty((n_designs, n_speeds, 4), dtype=complex)
+    ok_buf = np.empty((n_designs, n_speeds), dtype=bool)
+    table.add(group, "whipple.eigenvalues (C), out= buffer reused", "per point",
+              timeit(lambda: whipple.eigenvalues(P, v, out=eig_buf), repeat=5), npts, ref=t_np)
+    table.add(group, "whipple.eigenvalues (C), new output array", "per point",
               timeit(lambda: whipple.eigenvalues(P, v), repeat=3), npts, ref=t_np)
-    table.add(group, "whipple.is_stable (C)", "per point",
+    table.add(group, "whipple.is_stable (C), out= buffer reused", "per point",
+              timeit(lambda: whipple.is_stable(P, v, out=ok_buf), repeat=5), npts, ref=t_np)
+    table.add(group, "whipple.is_stable (C), new output array", "per point",
               timeit(lambda: whipple.is_stable(P, v), repeat=5), npts, ref=t_np)
     table.add(group, "whipple.eigenvalues incl. validation + coefficients", "per point",
               timeit(lambda: whipple.eigenvalues(designs, v), repeat=3), npts, ref=t_np)
@@ -118,14 +124,20 @@ def sweep(table, n_designs, n_speeds, quick):
     # multi-core
     group2 = f"multi-core: whipple.eigenvalues, {npts} points"
     os.environ["BIKEGEN_NUM_THREADS"] = "1"
-    t1 = table.add(group2, "BIKEGEN_NUM_THREADS=1", "per point",
-                   timeit(lambda: whipple.eigenvalues(P, v), repeat=3), npts)
+    t1 = table.add(group2, "eigenvalues, BIKEGEN_NUM_THREADS=1, out= reused", "per point",
+                   timeit(lambda: whipple.eigenvalues(P, v, out=eig_buf), repeat=5), npts)
     ncpu = os.cpu_count() or 1
     os.environ["BIKEGEN_NUM_THREADS"] = str(ncpu)
-    table.add(group2, f"BIKEGEN_NUM_THREADS={ncpu}", "per point",
+    table.add(group2, f"eigenvalues, BIKEGEN_NUM_THREADS={ncpu}, out= reused", "per point",
+              timeit(lambda: whipple.eigenvalues(P, v, out=eig_buf), repeat=5), npts, ref=t1)
+    table.add(group2, f"eigenvalues, BIKEGEN_NUM_THREADS={ncpu}, new output array", "per point",
               timeit(lambda: whipple.eigenvalues(P, v), repeat=3), npts, ref=t1)
-    table.add(group2, f"is_stable, BIKEGEN_NUM_THREADS={ncpu}", "per point",
-              timeit(lambda: whipple.is_stable(P, v), repeat=5), npts, ref=t1)
+    os.environ["BIKEGEN_NUM_THREADS"] = "1"
+    t1s = table.add(group2, "is_stable, BIKEGEN_NUM_THREADS=1, out= reused", "per point",
+                    timeit(lambda: whipple.is_stable(P, v, out=ok_buf), repeat=5), npts)
+    os.environ["BIKEGEN_NUM_THREADS"] = str(ncpu)
+    table.add(group2, f"is_stable, BIKEGEN_NUM_THREADS={ncpu}, out= reused", "per point",
+              timeit(lambda: whipple.is_stable(P, v, out=ok_buf), repeat=5), npts, ref=t1s)
     os.environ["BIKEGEN_NUM_THREADS"] = "1"
 
     # boundaries: locating them by an eigenvalue scan versus the closed form
@@ -171,7 +183,8 @@ def derive_times():
     subprocess.run([sys.executable, "-m", "derive.codegen", "--check"], cwd=ROOT, env=env,
                    check=False, capture_output=True)
     cold = time.perf_counter() - t0
-    t0 = time.perf_counter()
+    subprocess.run(["make", "-s", "derive"], cwd=ROOT, env=env, check=False, capture_output=True)
+    t0 = time.perf_counter()       # second run: nothing changed since the first
     subprocess.run(["make", "-s", "derive"], cwd=ROOT, env=env, check=False, capture_output=True)
     noop = time.perf_counter() - t0
     print(f"make derive: cold (full derivation and render) {cold:.1f} s; "

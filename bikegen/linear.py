@@ -108,14 +108,26 @@ class LinearModel:
         speed = np.ascontiguousarray(np.broadcast_to(v, shape).flat[start:stop], dtype=np.float64)
         return design, speed
 
-    def _per_point(self, kind, p, v, backend):
+    def _per_point(self, kind, p, v, backend, out=None):
         backend = self.backend(backend)
         P, v, shape, grid = self._layout(p, v)
         coef = self.coefficient_table(P, backend)
         total = int(np.prod(shape, dtype=np.int64))
         width, dtype = {"charpoly": (5, np.float64), "eigenvalues": (4, np.complex128),
                         "is_stable": (1, np.uint8)}[kind]
-        out = np.empty((total, width), dtype=dtype)
+        result = out
+        if out is None:
+            out = np.empty((total, width), dtype=dtype)
+        else:
+            want = shape if kind == "is_stable" else shape + (width,)
+            want_dtype = np.dtype(bool) if kind == "is_stable" else np.dtype(dtype)
+            if not isinstance(out, np.ndarray) or out.shape != want or out.dtype != want_dtype \
+                    or not out.flags.c_contiguous or not out.flags.writeable:
+                raise ValueError(f"out: expected a writeable C-contiguous {want_dtype} array of "
+                                 f"shape {want}, got "
+                                 + (f"{out.dtype} {out.shape}" if isinstance(out, np.ndarray)
+                                    else type(out).__name__))
+            out = out.view(np.uint8 if kind == "is_stable" else dtype).reshape(total, width)
         vflat = np.ascontiguousarray(v, dtype=np.float64).ravel()
         nd = coef.shape[0]
 
@@ -146,18 +158,20 @@ class LinearModel:
                     out[start:stop, 0] = lienard_chipart(c, speed)
 
         _parallel.run(total, work)
+        if result is not None:
+            return result
         if kind == "is_stable":
             return out.view(bool).reshape(shape)
         return out.reshape(shape + (width,))
 
-    def charpoly(self, p, v, backend=None):
-        return self._per_point("charpoly", p, v, backend)
+    def charpoly(self, p, v, backend=None, out=None):
+        return self._per_point("charpoly", p, v, backend, out)
 
-    def eigenvalues(self, p, v, backend=None):
-        return self._per_point("eigenvalues", p, v, backend)
+    def eigenvalues(self, p, v, backend=None, out=None):
+        return self._per_point("eigenvalues", p, v, backend, out)
 
-    def is_stable(self, p, v, backend=None):
-        return self._per_point("is_stable", p, v, backend)
+    def is_stable(self, p, v, backend=None, out=None):
+        return self._per_point("is_stable", p, v, backend, out)
 
     def boundaries(self, p, backend=None):
         backend = self.backend(backend)

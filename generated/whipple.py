@@ -1291,22 +1291,25 @@ def state_space(p, v, backend=None):
     return _MODEL.state_space(p, v, backend)
 
 
-def charpoly(p, v, backend=None):
+def charpoly(p, v, backend=None, out=None):
     """Coefficients of s^4 ... s^0 of det(M s^2 + v C1 s + g K0 + v^2 K2), shape (..., 5),
-    not normalized (the s^4 coefficient is det M)."""
-    return _MODEL.charpoly(p, v, backend)
+    not normalized (the s^4 coefficient is det M). ``out``: an optional float64 array of that
+    shape to write into (reused buffers avoid page faults in large sweeps)."""
+    return _MODEL.charpoly(p, v, backend, out)
 
 
-def eigenvalues(p, v, backend=None):
+def eigenvalues(p, v, backend=None, out=None):
     """Eigenvalues (1/s) at speeds v (m/s): complex, shape (..., 4), sorted by real part, then
-    imaginary part."""
-    return _MODEL.eigenvalues(p, v, backend)
+    imaginary part (the roots of :func:`charpoly`). ``out``: an optional complex128 array of
+    that shape to write into."""
+    return _MODEL.eigenvalues(p, v, backend, out)
 
 
-def is_stable(p, v, backend=None):
+def is_stable(p, v, backend=None, out=None):
     """True where every eigenvalue has negative real part (Lienard-Chipart, Pozza 2009,
-    eqs. 3.8-3.12). Boundary speeds (a root on the imaginary axis) and v = 0 are not stable."""
-    return _MODEL.is_stable(p, v, backend)
+    eqs. 3.8-3.12), shape (...). Boundary speeds (a root on the imaginary axis) and v = 0 are
+    not stable. ``out``: an optional bool array of that shape to write into."""
+    return _MODEL.is_stable(p, v, backend, out)
 
 
 def boundaries(p, backend=None):

@@ -77,3 +77,21 @@ def test_c_entry_points_return_error_codes():
     assert lib.bg_whipple_canonical(1, _clib.ptr(p), _clib.ptr(out)) == 0
     M, *_ = whipple.canonical(whipple.benchmark_parameters())
     assert out[0] == M[0, 0]
+
+
+def test_out_buffers_are_filled_and_checked():
+    """out= writes into a caller's buffer (same values as a fresh call) and refuses a wrong one."""
+    rng = random.Random(12)
+    p = stack([random_bicycle(rng) for _ in range(20)], (20, 1))
+    v = np.linspace(0, 10, 30)[None, :]
+    buf = np.empty((20, 30, 4), dtype=complex)
+    res = whipple.eigenvalues(p, v, out=buf)
+    assert res is buf
+    np.testing.assert_array_equal(buf, whipple.eigenvalues(p, v))
+    flags = np.empty((20, 30), dtype=bool)
+    np.testing.assert_array_equal(whipple.is_stable(p, v, out=flags), whipple.is_stable(p, v))
+    np.testing.assert_array_equal(whipple.is_stable(p, v, out=flags, backend="numpy"), flags)
+    with pytest.raises(ValueError, match="out: expected"):
+        whipple.eigenvalues(p, v, out=np.empty((20, 30, 4)))
+    with pytest.raises(ValueError, match="out: expected"):
+        whipple.charpoly(p, v, out=np.empty((30, 20, 5)))
