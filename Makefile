@@ -106,3 +106,21 @@ $(BUILD)/test_plant: tests/c/test_plant.c generated/c/bikegen_plant.c generated/
 	$(CC) $(CSTRICT) -O2 -Igenerated/c -o $@ tests/c/test_plant.c generated/c/bikegen_plant.c -lm
 test-c-plant: $(STAMP) $(BUILD)/test_plant
 	$(BUILD)/test_plant
+
+# sensitivity kernels: C test program (finite differences of the plain kernels), in test-c and sanitize
+SENS_C := generated/c/bikegen_whipple_sensitivity.c generated/c/bikegen_whipple.c
+.PHONY: test-c-sensitivity
+test-c: test-c-sensitivity
+$(BUILD)/test_whipple_sensitivity: tests/c/test_whipple_sensitivity.c $(SENS_C) generated/c/bikegen_whipple_sensitivity.h
+	mkdir -p $(BUILD)
+	$(CC) $(CSTRICT) -O2 -Igenerated/c -o $@ tests/c/test_whipple_sensitivity.c $(SENS_C) -lm
+$(BUILD)/test_whipple_sensitivity_san: tests/c/test_whipple_sensitivity.c $(SENS_C)
+	mkdir -p $(BUILD)
+	$(CC) $(CSTRICT) -O1 $(SAN) -Igenerated/c -o $@ tests/c/test_whipple_sensitivity.c $(SENS_C) -lm
+test-c-sensitivity: $(STAMP) $(BUILD)/test_whipple_sensitivity
+	$(PY) tests/c/reference_input.py | $(BUILD)/test_whipple_sensitivity
+sanitize: sanitize-sensitivity
+.PHONY: sanitize-sensitivity
+sanitize-sensitivity: $(STAMP) $(BUILD)/test_whipple_sensitivity_san $(BUILD)/test_whipple_sensitivity
+	$(PY) tests/c/reference_input.py | $(BUILD)/test_whipple_sensitivity_san
+	$(PY) tests/c/reference_input.py | valgrind -q --error-exitcode=3 --leak-check=full $(BUILD)/test_whipple_sensitivity
