@@ -42,16 +42,19 @@ def _pool(n):
         return _POOL
 
 
-def run(total, fn, max_chunk=1 << 20):
-    """Call ``fn(start, stop)`` over [0, total) in chunks, on several threads when large."""
+def run(total, fn, max_chunk=1 << 20, per_thread=4, min_chunk=MIN_CHUNK):
+    """Call ``fn(start, stop)`` over [0, total) in chunks, on several threads when large.
+
+    ``per_thread`` chunks per thread balance uneven work; cheap kernels (a few ns per point)
+    use one, so that dispatch costs stay small against the work."""
     if total <= 0:
         return
     n = num_threads()
-    if n == 1 or total < 2 * MIN_CHUNK:
+    if n == 1 or total < 2 * min_chunk:
         for start in range(0, total, max_chunk):
             fn(start, min(start + max_chunk, total))
         return
-    chunk = min(max_chunk, max(MIN_CHUNK, -(-total // (4 * n))))
+    chunk = min(max_chunk, max(min_chunk, -(-total // (per_thread * n))))
     futures = [_pool(n).submit(fn, s, min(s + chunk, total)) for s in range(0, total, chunk)]
     for f in futures:
         f.result()

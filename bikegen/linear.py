@@ -157,7 +157,10 @@ class LinearModel:
                 else:
                     out[start:stop, 0] = lienard_chipart(c, speed)
 
-        _parallel.run(total, work)
+        if kind == "eigenvalues":
+            _parallel.run(total, work)
+        else:                                   # a few ns per point: one chunk per thread
+            _parallel.run(total, work, max_chunk=1 << 24, per_thread=1, min_chunk=1 << 17)
         if result is not None:
             return result
         if kind == "is_stable":
