@@ -135,3 +135,25 @@ def test_eig_vectors_are_mode_shapes(capsys, tmp_path):
             scale = np.abs(M).max() * abs(s)**2 + np.abs(C1).max() * v * abs(s) \
                 + np.abs(p["g"] * K0 + v**2 * K2).max()
             assert np.abs(Q @ x).max() <= 1e-9 * scale * np.abs(x).max()
+
+
+def test_eigenvalue_figure_curves_cross_zero_at_the_boundaries(tmp_path):
+    """The plotted weave real-part curve crosses zero at the closed-form weave speed and the
+    capsize curve at the capsize speed (read back from the figure's line data)."""
+    from bikegen import modes, plots
+    p = whipple.benchmark_parameters()
+    speeds = np.linspace(0, 10, 1001)
+    b = whipple.boundaries(p)
+    fig = plots.eigenvalues_vs_speed(speeds, whipple.eigenvalues(p, speeds), b,
+                                     path=tmp_path / "f.png")
+    assert (tmp_path / "f.png").stat().st_size > 10_000
+    ax = fig.axes[0]
+    found = {}
+    for line in ax.get_lines():
+        label, (x, y) = line.get_label(), line.get_data()
+        if label in ("weave", "capsize") and line.get_linestyle() == "-":
+            y = np.asarray(y, dtype=float)
+            cross = np.asarray(x)[1:][np.sign(y[1:]) != np.sign(y[:-1])]
+            found[label] = cross
+    assert np.min(np.abs(found["weave"] - b["weave"][0])) <= 0.01
+    assert np.min(np.abs(found["capsize"] - b["capsize"][0])) <= 0.01
