@@ -55,11 +55,13 @@ def _bike(name):
 
 
 def cmd_bikes(args):
+    """List the bicycles known by name."""
     from . import bicycles
     print("\n".join(bicycles.names()))
 
 
 def cmd_boundaries(args):
+    """Closed-form weave and capsize speeds and the stable intervals (m/s)."""
     from generated import whipple
     b = whipple.boundaries(_bike(args.bike))
     weave = [v for v in b["weave"] if np.isfinite(v)]
@@ -74,6 +76,7 @@ def cmd_boundaries(args):
 
 
 def cmd_eig(args):
+    """Eigenvalues (1/s) versus speed, modes followed and named; optional mode shapes, CSV, figure."""
     from generated import whipple
     from . import modes
     p = _bike(args.bike)
@@ -137,6 +140,7 @@ def stability_map(p, xname, xs, yname, ys, vmax, chunk=20000, report=None):
 
 
 def cmd_map(args):
+    """Width of the stable speed range over a grid of two parameters, as an image (and CSV)."""
     from generated import whipple
     p = _bike(args.bike)
     if len(args.vary) != 2:
@@ -157,6 +161,7 @@ def cmd_map(args):
 
 
 def cmd_simulate(args):
+    """Simulate the nonlinear Whipple model (or the rocking plant loops) and report/plot roll and steer."""
     if args.model == "rocking":
         from . import rocking
         res = rocking.simulate_rocking(args.amplitude)
@@ -190,6 +195,7 @@ def cmd_simulate(args):
 
 
 def cmd_claims(args):
+    """Summary of the claims ledger: verdict counts per document."""
     import generated
     path = pathlib.Path(generated.__file__).resolve().parent / "claims.json"
     data = json.loads(path.read_text())["claims"]
@@ -208,6 +214,7 @@ def cmd_claims(args):
 
 
 def build_parser():
+    """The argparse parser of the ``bikegen`` command."""
     ap = argparse.ArgumentParser(prog="bikegen", description="bicycle dynamics kernels")
     sub = ap.add_subparsers(dest="command", required=True)
     s = sub.add_parser("bikes", help="list the bicycles known by name")
@@ -253,6 +260,7 @@ def build_parser():
 
 
 def cmd_sensitivity(args):
+    """Ranked sensitivities (elasticities) of the weave and capsize speeds."""
     from . import sensitivity
     rows = sensitivity.table(_bike(args.bike), by=args.by)
     if args.top is not None:
@@ -265,6 +273,7 @@ def cmd_sensitivity(args):
 
 
 def main(argv=None):
+    """Entry point of the ``bikegen`` console script; returns the exit status (2 for user mistakes)."""
     args = build_parser().parse_args(argv)
     try:
         args.func(args)

@@ -119,6 +119,8 @@ def validate(p, names, checks=None):
 
 
 def check_positive(arrays, names, strict=True):
+    """Raise ValueError naming the first parameter in ``names`` with a value <= 0 (or < 0 when
+    ``strict`` is false), and the index of the offending element for arrays."""
     for n in names:
         a = arrays[n]
         mask = (a <= 0) if strict else (a < 0)
