@@ -125,11 +125,11 @@ def sweep(table, n_designs, n_speeds, quick):
     group2 = f"multi-core: whipple.eigenvalues, {npts} points"
     os.environ["BIKEGEN_NUM_THREADS"] = "1"
     t1 = table.add(group2, "eigenvalues, BIKEGEN_NUM_THREADS=1, out= reused", "per point",
-                   timeit(lambda: whipple.eigenvalues(P, v, out=eig_buf), repeat=5), npts)
+                   timeit(lambda: whipple.eigenvalues(P, v, out=eig_buf), repeat=11), npts)
     ncpu = os.cpu_count() or 1
     os.environ["BIKEGEN_NUM_THREADS"] = str(ncpu)
     table.add(group2, f"eigenvalues, BIKEGEN_NUM_THREADS={ncpu}, out= reused", "per point",
-              timeit(lambda: whipple.eigenvalues(P, v, out=eig_buf), repeat=5), npts, ref=t1)
+              timeit(lambda: whipple.eigenvalues(P, v, out=eig_buf), repeat=11), npts, ref=t1)
     table.add(group2, f"eigenvalues, BIKEGEN_NUM_THREADS={ncpu}, new output array", "per point",
               timeit(lambda: whipple.eigenvalues(P, v), repeat=3), npts, ref=t1)
     os.environ["BIKEGEN_NUM_THREADS"] = "1"

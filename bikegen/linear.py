@@ -16,6 +16,9 @@ from . import _clib, _parallel
 from . import params as _params
 
 COEFFICIENTS = ("a0", "b1", "c0", "c2", "d1", "d3", "e0", "e2", "r0", "r2", "r4")
+#: BG_WHIPPLE_WARM_RUN of generated/c/bikegen_whipple.h: the grid eigenvalue kernel starts cold
+#: at speed indices that are multiples of this.
+WARM_RUN = 4096
 _I = {name: k for k, name in enumerate(COEFFICIENTS)}
 
 
@@ -157,7 +160,24 @@ class LinearModel:
                 else:
                     out[start:stop, 0] = lienard_chipart(c, speed)
 
-        if kind == "eigenvalues":
+        if kind == "eigenvalues" and backend == "c" and grid:
+            # chunks start at cold-restart speeds (multiples of WARM_RUN within a row), so the
+            # warm-started roots do not depend on the number of threads
+            nv = vflat.size
+            per_row = -(-nv // WARM_RUN)
+
+            def segment_start(s):
+                d, piece = divmod(s, per_row)
+                return d * nv + min(piece * WARM_RUN, nv)
+
+            def segments(s0, s1):
+                work(segment_start(s0), segment_start(s1))
+
+            nseg = nd * per_row
+            seg_len = max(1, total // max(nseg, 1))
+            _parallel.run(nseg, segments, max_chunk=max(1, (1 << 20) // seg_len),
+                          min_chunk=max(1, _parallel.MIN_CHUNK // seg_len))
+        elif kind == "eigenvalues":
             _parallel.run(total, work)
         else:                                   # a few ns per point: one chunk per thread
             _parallel.run(total, work, max_chunk=1 << 24, per_thread=1, min_chunk=1 << 17)

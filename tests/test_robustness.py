@@ -44,16 +44,43 @@ def test_threaded_large_batch_equals_single_thread(monkeypatch):
 
 
 def test_general_broadcast_path_equals_grid_path():
-    """Elementwise (design i with speed i) and transposed layouts take the index path; they
-    must give exactly what the grid path gives for the same points."""
+    """Elementwise (design i with speed i) and transposed layouts take the index path (roots
+    solved from scratch); the grid path warm-starts along each row of speeds. Both agree to
+    rounding (1e-13 of the spectrum's size); charpoly and is_stable exactly."""
     rng = random.Random(10)
     designs = [random_bicycle(rng) for _ in range(30)]
     v = np.linspace(0, 10, 30)
     grid = whipple.eigenvalues(stack(designs, (30, 1)), v[None, :])       # (30, 30, 4)
     diag = whipple.eigenvalues(stack(designs), v)                           # (30, 4)
-    np.testing.assert_array_equal(diag, grid[np.arange(30), np.arange(30)])
+    scale = np.abs(grid).max(axis=-1, keepdims=True)
+    d = grid[np.arange(30), np.arange(30)]
+    assert (np.abs(diag - d) <= 1e-13 * scale[np.arange(30), np.arange(30)]).all()
     trans = whipple.eigenvalues(stack(designs, (1, 30)), v[:, None])       # (30, 30, 4)
-    np.testing.assert_array_equal(trans, grid.transpose(1, 0, 2))
+    assert (np.abs(trans - grid.transpose(1, 0, 2)) <= 1e-13 * scale.transpose(1, 0, 2)).all()
+    ok_grid = whipple.is_stable(stack(designs, (30, 1)), v[None, :])
+    np.testing.assert_array_equal(whipple.is_stable(stack(designs), v), ok_grid[np.arange(30), np.arange(30)])
+    cp = whipple.charpoly(stack(designs, (30, 1)), v[None, :])
+    np.testing.assert_array_equal(whipple.charpoly(stack(designs), v), cp[np.arange(30), np.arange(30)])
+
+
+def test_warm_started_sweep_is_accurate_and_thread_independent(monkeypatch):
+    """Long rows of speeds (more than one warm run of 4096): every root has a backward error
+    below 1e-13 and the result does not depend on the thread count."""
+    rng = random.Random(13)
+    p = stack([random_bicycle(rng) for _ in range(6)], (6, 1))
+    v = np.linspace(-5, 40, 10000)[None, :]
+    monkeypatch.setenv("BIKEGEN_NUM_THREADS", "1")
+    one = whipple.eigenvalues(p, v)
+    monkeypatch.setenv("BIKEGEN_NUM_THREADS", "3")
+    three = whipple.eigenvalues(p, v)
+    np.testing.assert_array_equal(one, three)
+    a = whipple.charpoly(p, v)
+    val = sum(a[..., k, None] * one**(4 - k) for k in range(5))
+    size = sum(np.abs(a[..., k, None]) * np.abs(one)**(4 - k) for k in range(5))
+    assert (np.abs(val) <= 1e-13 * size).all()
+    first = {k: float(np.ravel(x)[0]) for k, x in p.items()}
+    cold = whipple.eigenvalues(stack([first] * 50), v[0, :50])      # index path: no warm start
+    assert np.abs(cold - one[0, :50]).max() <= 1e-12 * np.abs(one[0, :50]).max()
 
 
 def test_c_entry_points_return_error_codes():

@@ -2153,14 +2153,140 @@ int bg_whipple_charpoly_grid(int64_t ndesigns, const double *coef, int64_t nv, c
     return BG_OK;
 }
 
+/* Sort 4 roots by real part, then imaginary part. */
+static void bg_sort4(double re[4], double im[4])
+{
+    int i, j;
+    for (i = 1; i < 4; ++i) {
+        double r = re[i], m = im[i];
+        for (j = i; j > 0 && (re[j - 1] > r || (re[j - 1] == r && im[j - 1] > m)); --j) {
+            re[j] = re[j - 1];
+            im[j] = im[j - 1];
+        }
+        re[j] = r;
+        im[j] = m;
+    }
+}
+
+/* The monic factorization (s^2 + x0 s + x1)(s^2 + x2 s + x3) of sorted roots: each complex
+   pair is one factor, the remaining real roots are paired in order. */
+static void bg_factors(const double re[4], const double im[4], double x[4])
+{
+    int used[4] = {0, 0, 0, 0}, i, j, f = 0;
+    for (i = 0; i < 4 && f < 2; ++i) {
+        if (used[i] || im[i] == 0.0) continue;
+        for (j = i + 1; j < 4; ++j) {
+            if (!used[j] && im[j] == -im[i] && re[j] == re[i]) break;
+        }
+        if (j == 4) continue;
+        used[i] = used[j] = 1;
+        x[2 * f] = -2.0 * re[i];
+        x[2 * f + 1] = re[i] * re[i] + im[i] * im[i];
+        ++f;
+    }
+    for (i = 0; i < 4 && f < 2; ++i) {
+        if (used[i]) continue;
+        for (j = i + 1; j < 4 && used[j]; ++j) {
+        }
+        if (j == 4) break;
+        used[i] = used[j] = 1;
+        x[2 * f] = -(re[i] + re[j]);
+        x[2 * f + 1] = re[i] * re[j];
+        ++f;
+    }
+}
+
+/* At most three plain Newton steps on the coefficient-matching equations of the factorization
+   (the Jacobian's closed-form inverse as in bg_qr_newton4_); true once the factorization is
+   exact to rounding level by bg_qr_fact_ok_. */
+static int bg_newton_factors(double x[4], const double c[4])
+{
+    int it;
+    for (it = 0; it < 3; ++it) {
+        double F[4], d[4], da, db, g, det, inv, Wv, T;
+        if (bg_qr_fact_ok_(x, c)) return 1;
+        F[0] = x[0] + x[2] - c[0];
+        F[1] = x[1] + x[3] + x[0] * x[2] - c[1];
+        F[2] = x[0] * x[3] + x[2] * x[1] - c[2];
+        F[3] = x[1] * x[3] - c[3];
+        da = x[0] - x[2];
+        db = x[1] - x[3];
+        g = x[0] * x[3] - x[2] * x[1];
+        det = db * db + da * g;                       /* resultant of the two factors */
+        if (det == 0.0) return 0;
+        inv = 1.0 / det;
+        Wv = F[0] * g + F[1] * db - F[2] * da;
+        T = -g * F[1] - db * F[2] + da * F[3];
+        d[0] = (F[0] * (x[0] * g + x[1] * db) + T) * inv;
+        d[1] = (x[1] * Wv + F[3] * (x[0] * da - db)) * inv;
+        d[2] = -(F[0] * (x[2] * g + x[3] * db) + T) * inv;
+        d[3] = -(x[3] * Wv - F[3] * (db - x[2] * da)) * inv;
+        x[0] -= d[0];
+        x[1] -= d[1];
+        x[2] -= d[2];
+        x[3] -= d[3];
+    }
+    return bg_qr_fact_ok_(x, c);
+}
+
+/* Roots at one point of a speed sweep, warm-started: the previous point's factorization
+   (*have != 0) is refined by Newton's method on the factor coefficients and accepted only when
+   it reproduces the polynomial to rounding level (the solver's own criterion); otherwise, and
+   at v = 0 or a zero root, the quartic is solved from scratch. */
+static int bg_roots_warm(const double *c, double v, double fx[4], int *have, double *out)
+{
+    double a[5], re[4], im[4], cm[4], x[4];
+    int k, warm = 0;
+    bg_polynomial(c, v, a);
+    if (*have && a[1] != 0.0 && a[3] != 0.0 && a[4] != 0.0) {
+        double inv = 1.0 / a[0];
+        cm[0] = a[1] * inv;
+        cm[1] = a[2] * inv;
+        cm[2] = a[3] * inv;
+        cm[3] = a[4] * inv;
+        x[0] = fx[0]; x[1] = fx[1]; x[2] = fx[2]; x[3] = fx[3];
+        if (bg_newton_factors(x, cm) && isfinite(x[0] + x[1] + x[2] + x[3])) {
+            bg_qr_quad_(x[0], x[1], &re[0], &im[0], &re[1], &im[1]);
+            bg_qr_quad_(x[2], x[3], &re[2], &im[2], &re[3], &im[3]);
+            bg_sort4(re, im);
+            fx[0] = x[0]; fx[1] = x[1]; fx[2] = x[2]; fx[3] = x[3];
+            warm = 1;
+        }
+    }
+    if (!warm) {
+        if (bg_quartic_roots(a, re, im) != 0) return BG_ERR_DOMAIN;
+        bg_factors(re, im, fx);
+        *have = 1;
+    }
+    for (k = 0; k < 4; ++k) {
+        out[2 * k] = re[k];
+        out[2 * k + 1] = im[k];
+    }
+    return BG_OK;
+}
+
 int bg_whipple_eigenvalues_grid(int64_t ndesigns, const double *coef, int64_t nv, const double *v,
                                 int64_t first, int64_t count, double *out)
 {
     int64_t i;
+    double fx[4] = {0.0, 0.0, 0.0, 0.0};
+    int have = 0;
     int rc = bg_check_grid(ndesigns, coef, nv, v, first, count);
     if (rc != BG_OK || count == 0) return rc;
     if (out == NULL) return BG_ERR_NULL;
-    BG_GRID_LOOP(if ((rc = bg_roots(c, v[k], out + 8 * i)) != BG_OK) return rc)
+    {
+        int64_t d = first / nv, k = first % nv;
+        const double *c = coef + d * BG_WHIPPLE_N_COEFFICIENTS;
+        for (i = 0; i < count; ++i) {
+            if (k % BG_WHIPPLE_WARM_RUN == 0) have = 0;     /* fixed cold restarts */
+            rc = bg_roots_warm(c, v[k], fx, &have, out + 8 * i);
+            if (rc != BG_OK) return rc;
+            if (++k == nv) {
+                k = 0;
+                c += BG_WHIPPLE_N_COEFFICIENTS;
+            }
+        }
+    }
     return BG_OK;
 }
 
