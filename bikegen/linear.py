@@ -179,8 +179,10 @@ class LinearModel:
                           min_chunk=max(1, _parallel.MIN_CHUNK // seg_len))
         elif kind == "eigenvalues":
             _parallel.run(total, work)
-        else:                                   # a few ns per point: one chunk per thread
-            _parallel.run(total, work, max_chunk=1 << 24, per_thread=1, min_chunk=1 << 17)
+        else:
+            # a few ns per point: threads pay off only for very large batches (waking a thread
+            # costs about as much as a million points), one chunk per thread
+            _parallel.run(total, work, max_chunk=1 << 24, per_thread=1, min_chunk=1 << 22)
         if result is not None:
             return result
         if kind == "is_stable":
