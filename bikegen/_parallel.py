@@ -55,6 +55,29 @@ def run(total, fn, max_chunk=1 << 20, per_thread=4, min_chunk=MIN_CHUNK):
             fn(start, min(start + max_chunk, total))
         return
     chunk = min(max_chunk, max(min_chunk, -(-total // (per_thread * n))))
-    futures = [_pool(n).submit(fn, s, min(s + chunk, total)) for s in range(0, total, chunk)]
+    starts = iter(range(0, total, chunk))
+    lock = threading.Lock()
+
+    def drain():
+        while True:
+            with lock:
+                start = next(starts, None)
+            if start is None:
+                return
+            fn(start, min(start + chunk, total))
+
+    # n - 1 pool threads and the calling thread take chunks from one queue: the caller starts
+    # at once instead of waiting for a woken thread
+    futures = [_pool(n - 1).submit(drain) for _ in range(n - 1)]
+    error = None
+    try:
+        drain()
+    except BaseException as exc:  # finish the others before raising
+        error = exc
     for f in futures:
-        f.result()
+        try:
+            f.result()
+        except BaseException as exc:
+            error = error or exc
+    if error is not None:
+        raise error

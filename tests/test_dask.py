@@ -36,6 +36,8 @@ def client():
 def test_cluster_sweep_equals_the_local_sweep_exactly(client, kind):
     arr = dask_sweep.sweep(BASE, AXES, SPEEDS, kind=kind, chunks=CHUNKS[kind])
     assert np.prod(arr.numblocks) > 4            # really split into blocks
+    if kind == "eigenvalues":                    # speeds in whole warm-start runs
+        assert arr.numblocks[len(AXES)] == 1
     got = dask_sweep.compute(arr, client=client, progress=False)
     ref = dask_sweep.local_sweep(BASE, AXES, SPEEDS, kind=kind)
     assert got.shape == ref.shape == arr.shape and got.dtype == ref.dtype
