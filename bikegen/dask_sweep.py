@@ -115,7 +115,7 @@ def sweep(base, axes, speeds=None, kind="is_stable", chunks=None, backend=None,
     (n_1, ..., n_k, 3) = weave[0], weave[1], capsize (m/s, NaN where absent). ``chunks``: chunk
     sizes of the grid axes (design axes, then speeds), default about ``block_points`` points per
     block; for 'eigenvalues' the speed block is rounded up to whole runs of
-    ``bikegen.linear.WARM_RUN`` speeds (the kernel's warm-start runs). Values equal
+    ``whipple.WARM_RUN`` speeds (the kernel's warm-start runs). Values equal
     ``local_sweep(base, axes, speeds, kind)`` exactly.
     """
     import dask.array as da
@@ -132,11 +132,11 @@ def sweep(base, axes, speeds=None, kind="is_stable", chunks=None, backend=None,
     if kind == "eigenvalues":
         # the grid eigenvalue kernel warm-starts along each row of speeds and restarts cold
         # every WARM_RUN speeds: speed blocks hold whole runs, so blocks equal the local sweep
-        from .linear import WARM_RUN
+        run = _whipple().WARM_RUN
         cv = chunks[k]
         if not isinstance(cv, (int, np.integer)):
             raise ValueError("chunks: the speed axis of an eigenvalue sweep takes one block size")
-        chunks = tuple(chunks[:k]) + (min(sizes[k], -(-int(cv) // WARM_RUN) * WARM_RUN),)
+        chunks = tuple(chunks[:k]) + (min(sizes[k], -(-int(cv) // run) * run),)
     nd = len(sizes)
     args = []
     for i, n in enumerate(names):

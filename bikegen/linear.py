@@ -16,17 +16,15 @@ from . import _clib, _parallel
 from . import params as _params
 
 COEFFICIENTS = ("a0", "b1", "c0", "c2", "d1", "d3", "e0", "e2", "r0", "r2", "r4")
-#: BG_WHIPPLE_WARM_RUN of generated/c/bikegen_whipple.h: the grid eigenvalue kernel starts cold
-#: at speed indices that are multiples of this.
-WARM_RUN = 4096
 _I = {name: k for k, name in enumerate(COEFFICIENTS)}
 
 
 class LinearModel:
     """Kernels of one linear bicycle model. See ``generated/whipple.py`` for the public API."""
 
-    def __init__(self, prefix, names, numpy_canonical, numpy_coefficients, checks):
+    def __init__(self, prefix, names, numpy_canonical, numpy_coefficients, checks, warm_run):
         self.prefix = prefix
+        self.warm_run = int(warm_run)    # the C grid kernel's cold-restart period, in speeds
         self.names = tuple(names)
         self._np_canonical = numpy_canonical
         self._np_coefficients = numpy_coefficients
@@ -53,30 +51,28 @@ class LinearModel:
     def _numpy_columns(self, P):
         return [P.table[:, k] for k in range(len(self.names))]
 
-    def canonical_table(self, P, backend):
+    def _design_table(self, name, numpy_kernel, width, P, backend):
+        """Per-design kernel ``name`` over the designs of P: (n, width)."""
         n = P.table.shape[0]
         if backend == "c":
-            out = np.empty((n, 16))
-            _clib.check(self._c("canonical")(n, _clib.ptr(P.table), _clib.ptr(out)), "canonical")
+            out = np.empty((n, width))
+            _clib.check(self._c(name)(n, _clib.ptr(P.table), _clib.ptr(out)), name)
             return out
-        cols = self._np_canonical(*self._numpy_columns(P))
+        cols = numpy_kernel(*self._numpy_columns(P))
         return np.stack([np.broadcast_to(c, (n,)) for c in cols], axis=-1)
+
+    def canonical_table(self, P, backend):
+        return self._design_table("canonical", self._np_canonical, 16, P, backend)
 
     def coefficient_table(self, P, backend):
         key = ("coefficients", backend)
         hit = P._cache.get(key)
         if hit is not None:
             return hit
-        n = P.table.shape[0]
-        if backend == "c":
-            out = np.empty((n, len(COEFFICIENTS)))
-            _clib.check(self._c("coefficients")(n, _clib.ptr(P.table), _clib.ptr(out)),
-                        "coefficients")
-        else:
-            cols = self._np_coefficients(*self._numpy_columns(P))
-            out = np.stack([np.broadcast_to(c, (n,)) for c in cols], axis=-1)
-            if not (out[:, 0] > 0).all():
-                raise ValueError("coefficients: det M <= 0 (mass matrix not positive definite)")
+        out = self._design_table("coefficients", self._np_coefficients, len(COEFFICIENTS), P,
+                                 backend)
+        if backend == "numpy" and not (out[:, 0] > 0).all():
+            raise ValueError("coefficients: det M <= 0 (mass matrix not positive definite)")
         out.setflags(write=False)
         P._cache[key] = out
         return out
@@ -100,12 +96,12 @@ class LinearModel:
         grid = "pv" not in kinds and kinds == sorted(kinds, key=lambda k: k == "v")
         return P, v, shape, grid
 
-    def _points(self, P, v, shape, grid, start, stop):
-        """(design index, speed) arrays of the flat points [start, stop)."""
+    def _points(self, P, v, shape, grid, start, stop, vflat=None):
+        """(design index, speed) arrays of the flat points [start, stop); the grid layout reads
+        the speeds from ``vflat`` (v flattened, computed once per call by the caller)."""
         if grid:
-            nv = v.size
             j = np.arange(start, stop, dtype=np.int64)
-            return j // nv, np.ascontiguousarray(v, dtype=np.float64).ravel()[j % nv]
+            return j // vflat.size, vflat[j % vflat.size]
         ids = np.arange(P.table.shape[0], dtype=np.int64).reshape(P.shape)
         design = np.ascontiguousarray(np.broadcast_to(ids, shape).flat[start:stop])
         speed = np.ascontiguousarray(np.broadcast_to(v, shape).flat[start:stop], dtype=np.float64)
@@ -144,14 +140,14 @@ class LinearModel:
                     rc = self._c(kind + "_grid")(nd, _clib.ptr(coef), vflat.size, _clib.ptr(vflat),
                                                  start, stop - start, _clib.ptr(dst, pointer))
                 else:
-                    design, speed = self._points(P, v, shape, grid, start, stop)
+                    design, speed = self._points(P, v, shape, grid, start, stop, vflat)
                     rc = self._c(kind)(stop - start, nd, _clib.ptr(coef),
                                        _clib.ptr(design, _clib._pi64), _clib.ptr(speed),
                                        _clib.ptr(dst, pointer))
                 _clib.check(rc, kind)
         else:
             def work(start, stop):
-                design, speed = self._points(P, v, shape, grid, start, stop)
+                design, speed = self._points(P, v, shape, grid, start, stop, vflat)
                 c = coef[design]
                 if kind == "charpoly":
                     out[start:stop] = polynomial(c, speed)
@@ -161,14 +157,15 @@ class LinearModel:
                     out[start:stop, 0] = lienard_chipart(c, speed)
 
         if kind == "eigenvalues" and backend == "c" and grid:
-            # chunks start at cold-restart speeds (multiples of WARM_RUN within a row), so the
+            # chunks start at cold-restart speeds (multiples of warm_run within a row), so the
             # warm-started roots do not depend on the number of threads
             nv = vflat.size
-            per_row = -(-nv // WARM_RUN)
+            run = self.warm_run
+            per_row = -(-nv // run)
 
             def segment_start(s):
                 d, piece = divmod(s, per_row)
-                return d * nv + min(piece * WARM_RUN, nv)
+                return d * nv + min(piece * run, nv)
 
             def segments(s0, s1):
                 work(segment_start(s0), segment_start(s1))
@@ -291,13 +288,27 @@ def _quadratic_roots(A, B, C):
     return lo, hi
 
 
+def _squared_cuts(c):
+    """Candidate v^2 (rows of ``c`` (n, 11), each (n,), NaN where absent): the two roots of
+    r4 x^2 + r2 x + r0 (Delta3 = 0), the root of d1 + d3 x (a3 = 0) and of e0 + e2 x (a4 = 0)."""
+    x1, x2 = _quadratic_roots(c[:, _I["r4"]], c[:, _I["r2"]], c[:, _I["r0"]])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x3 = np.where(c[:, _I["d3"]] != 0, -c[:, _I["d1"]] / c[:, _I["d3"]], np.nan)
+        x4 = np.where(c[:, _I["e2"]] != 0, -c[:, _I["e0"]] / c[:, _I["e2"]], np.nan)
+    return x1, x2, x3, x4
+
+
+def _positive_sqrt(x):
+    """sqrt(x) where x > 0, NaN elsewhere."""
+    with np.errstate(invalid="ignore"):
+        return np.where(x > 0, np.sqrt(np.where(x > 0, x, 0.0)), np.nan)
+
+
 def boundary_speeds(coef):
     """Weave speeds (n, 2) and capsize speeds (n,) from coefficient rows (see the C header)."""
     c = np.atleast_2d(coef)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        xc = np.where(c[:, _I["e2"]] != 0, -c[:, _I["e0"]] / c[:, _I["e2"]], -1.0)
-    capsize = np.where(xc > 0, np.sqrt(np.where(xc > 0, xc, 0.0)), np.nan)
-    x1, x2 = _quadratic_roots(c[:, _I["r4"]], c[:, _I["r2"]], c[:, _I["r0"]])
+    x1, x2, _, xc = _squared_cuts(c)
+    capsize = _positive_sqrt(xc)
     weave = np.full((c.shape[0], 2), np.nan)
     b1, d1, d3 = c[:, _I["b1"]], c[:, _I["d1"]], c[:, _I["d3"]]
     for x in (x1, x2):
@@ -318,13 +329,8 @@ def stable_intervals(coef):
     not stable, so two stable gaps meeting at a speed stay two intervals. ``high`` may be inf.
     """
     c = np.asarray(coef, dtype=np.float64)
-    cuts = [0.0]
-    xs = list(_quadratic_roots(c[_I["r4"]], c[_I["r2"]], c[_I["r0"]]))
-    if c[_I["d3"]] != 0:
-        xs.append(-c[_I["d1"]] / c[_I["d3"]])
-    if c[_I["e2"]] != 0:
-        xs.append(-c[_I["e0"]] / c[_I["e2"]])
-    cuts += sorted({math.sqrt(float(x)) for x in xs if np.isfinite(x) and x > 0})
+    speeds = _positive_sqrt(np.stack(_squared_cuts(c[None, :]), axis=1)[0])
+    cuts = [0.0] + sorted({float(x) for x in speeds if np.isfinite(x)})
     tests = [0.5 * (a + b) for a, b in zip(cuts[:-1], cuts[1:])] + [2.0 * cuts[-1] + 1.0]
     stable = lienard_chipart(c, np.asarray(tests))
     highs = cuts[1:] + [math.inf]
@@ -337,13 +343,7 @@ def stable_width(coef, vmax):
     vectorized over designs."""
     c = np.atleast_2d(np.asarray(coef, dtype=np.float64))
     n = c.shape[0]
-    x1, x2 = _quadratic_roots(c[:, _I["r4"]], c[:, _I["r2"]], c[:, _I["r0"]])
-    with np.errstate(divide="ignore", invalid="ignore"):
-        x3 = np.where(c[:, _I["d3"]] != 0, -c[:, _I["d1"]] / c[:, _I["d3"]], np.nan)
-        x4 = np.where(c[:, _I["e2"]] != 0, -c[:, _I["e0"]] / c[:, _I["e2"]], np.nan)
-    xs = np.stack([x1, x2, x3, x4], axis=1)
-    with np.errstate(invalid="ignore"):
-        cuts = np.sqrt(np.where(xs > 0, xs, np.nan))
+    cuts = _positive_sqrt(np.stack(_squared_cuts(c), axis=1))
     cuts = np.where(cuts < vmax, cuts, np.nan)
     cuts = np.concatenate([np.zeros((n, 1)), np.sort(cuts, axis=1), np.full((n, 1), float(vmax))],
                           axis=1)

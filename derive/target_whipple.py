@@ -14,6 +14,10 @@ from .progress import step
 
 SOURCES = ["derive/whipple.py", "derive/linearize.py", "derive/charpoly.py"]
 
+#: Speeds per warm-started run of the grid eigenvalue kernel (BG_WHIPPLE_WARM_RUN in C,
+#: whipple.WARM_RUN in Python): it restarts cold at speed indices that are multiples of this.
+WARM_RUN = 4096
+
 
 def _matrix_exprs(lin):
     return [lin[name][i, j] for name in ("M", "C1", "K0", "K2") for i in range(2) for j in range(2)]
@@ -62,6 +66,7 @@ def files():
         names=parameters.NAMES, descriptions=parameters.DESCRIPTIONS,
         benchmark=[(name, repr(float(bench[parameters.BY_NAME[name]]))) for name in parameters.NAMES],
         coefficient_list=list(charpoly.COEFFICIENTS),
+        warm_run=WARM_RUN,
     )
     return {
         "c/bikegen_whipple.h": ("c/bikegen_whipple.h.j2", common),

@@ -1234,8 +1234,12 @@ def _checks(a):
     _params.check_inertia(a, "front frame", "IHxx", "IHyy", "IHzz", "IHxz", strict=False)
 
 
+#: The grid eigenvalue kernel refines roots from speed to speed in runs of this many speeds,
+#: restarting cold at speed indices that are multiples of it (BG_WHIPPLE_WARM_RUN in C).
+WARM_RUN = 4096
+
 _MODEL = _linear.LinearModel("bg_whipple", PARAMETERS, _canonical_numpy, _coefficients_numpy,
-                             _checks)
+                             _checks, warm_run=WARM_RUN)
 
 
 def benchmark_parameters():
