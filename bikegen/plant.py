@@ -129,36 +129,34 @@ class PlantModel:
             raise ValueError(f"{name}: {ERRORS[4]}")
 
     # -- kernels ---------------------------------------------------------------------------
+    def _kernel(self, name, backend, X, U, T, widths, *extra):
+        """Run kernel ``name`` on n rows: outputs of shape (n, w) for w in ``widths``. The C
+        entry points take (n, x, u, n_p, p, *extra, *outputs); the numpy kernels (x, u, p,
+        *extra) as columns, one list per output."""
+        n = X.shape[0]
+        if backend == "c":
+            outs = [np.empty((n, w)) for w in widths]
+            if n:
+                self._check(self._c(name)(n, _clib.ptr(X), _clib.ptr(U), T.shape[0],
+                                          _clib.ptr(T), *extra, *(_clib.ptr(o) for o in outs)),
+                            name)
+            return outs
+        cols = self._np[name](X.T, U.T, T.T, *extra)
+        outs = [self._stack(c, n) for c in (cols if len(widths) > 1 else [cols])]
+        for o in outs:
+            self._finite(o, name)
+        return outs
+
     def f(self, x, u, p, backend=None):
         backend = self.backend(backend)
         X, U, T, shape = self._prepare(x, u, p)
-        n = X.shape[0]
-        if backend == "c":
-            out = np.empty((n, N_STATE))
-            if n:
-                self._check(self._c("f")(n, _clib.ptr(X), _clib.ptr(U), T.shape[0],
-                                         _clib.ptr(T), _clib.ptr(out)), "f")
-        else:
-            out = self._stack(self._np["f"](X.T, U.T, T.T), n)
-            self._finite(out, "f")
+        out, = self._kernel("f", backend, X, U, T, (N_STATE,))
         return out.reshape(shape + (N_STATE,))
 
     def jacobians(self, x, u, p, backend=None):
         backend = self.backend(backend)
         X, U, T, shape = self._prepare(x, u, p)
-        n = X.shape[0]
-        if backend == "c":
-            A = np.empty((n, 16))
-            B = np.empty((n, 8))
-            if n:
-                self._check(self._c("jacobians")(n, _clib.ptr(X), _clib.ptr(U), T.shape[0],
-                                                 _clib.ptr(T), _clib.ptr(A), _clib.ptr(B)),
-                            "jacobians")
-        else:
-            a, b = self._np["jacobians"](X.T, U.T, T.T)
-            A, B = self._stack(a, n), self._stack(b, n)
-            self._finite(A, "jacobians")
-            self._finite(B, "jacobians")
+        A, B = self._kernel("jacobians", backend, X, U, T, (16, 8))
         return A.reshape(shape + (4, 4)), B.reshape(shape + (4, 2))
 
     def rk4_step(self, x, u, p, dt, backend=None):
@@ -167,15 +165,7 @@ class PlantModel:
         if not dt > 0:
             raise ValueError(f"'dt': the step must be positive, got {dt!r}")
         X, U, T, shape = self._prepare(x, u, p)
-        n = X.shape[0]
-        if backend == "c":
-            out = np.empty((n, N_STATE))
-            if n:
-                self._check(self._c("rk4_step")(n, _clib.ptr(X), _clib.ptr(U), T.shape[0],
-                                                _clib.ptr(T), dt, _clib.ptr(out)), "rk4_step")
-        else:
-            out = self._stack(self._np["rk4_step"](X.T, U.T, T.T, dt), n)
-            self._finite(out, "rk4_step")
+        out, = self._kernel("rk4_step", backend, X, U, T, (N_STATE,), dt)
         return out.reshape(shape + (N_STATE,))
 
     def statespace(self, x_e, u_e, p, outputs="state", backend=None):
