@@ -377,16 +377,18 @@ static void bg_plant_rk4_kernel(const double *restrict in0, const double *restri
 
 /* ---- batch entry points ------------------------------------------------------------------ */
 
-static int bg_plant_finite(const double *v, int64_t n)
+/* 1 when all n values are finite, else 0 (templates/c/common.c, shared by the generated C). */
+static int bg_finite(const double *x, int64_t n)
 {
     int64_t i;
     for (i = 0; i < n; ++i) {
-        if (!isfinite(v[i])) {
+        if (!isfinite(x[i])) {
             return 0;
         }
     }
     return 1;
 }
+
 
 int bg_plant_check_parameters(int64_t np, const double *p)
 {
@@ -394,7 +396,7 @@ int bg_plant_check_parameters(int64_t np, const double *p)
     if (np < 0) return BG_PLANT_ERR_SIZE;
     if (np == 0) return BG_PLANT_OK;
     if (p == NULL) return BG_PLANT_ERR_NULL;
-    if (!bg_plant_finite(p, np * BG_PLANT_N_PARAMETERS)) return BG_PLANT_ERR_NONFINITE;
+    if (!bg_finite(p, np * BG_PLANT_N_PARAMETERS)) return BG_PLANT_ERR_NONFINITE;
     for (i = 0; i < np; ++i) {
         const double *q = p + i * BG_PLANT_N_PARAMETERS;
         if (!(q[0] > 0.0) || !(q[2] > 0.0) || !(q[3] > 0.0)
@@ -419,8 +421,8 @@ static int bg_plant_check(int64_t n, const double *x, const double *u, int64_t n
     if (x == NULL || u == NULL || p == NULL) return BG_PLANT_ERR_NULL;
     rc = bg_plant_check_parameters(np, p);
     if (rc != BG_PLANT_OK) return rc;
-    if (!bg_plant_finite(x, n * BG_PLANT_N_STATE)) return BG_PLANT_ERR_NONFINITE;
-    if (!bg_plant_finite(u, n * BG_PLANT_N_INPUT)) return BG_PLANT_ERR_NONFINITE;
+    if (!bg_finite(x, n * BG_PLANT_N_STATE)) return BG_PLANT_ERR_NONFINITE;
+    if (!bg_finite(u, n * BG_PLANT_N_INPUT)) return BG_PLANT_ERR_NONFINITE;
     for (i = 0; i < n; ++i) {
         if (!(fabs(x[i * BG_PLANT_N_STATE + 2]) < 1.5707963267948966)) return BG_PLANT_ERR_DOMAIN;
     }
@@ -440,7 +442,7 @@ int bg_plant_f(int64_t n, const double *x, const double *u, int64_t np, const do
         for (k = 0; k < BG_PLANT_N_STATE; ++k) xi[k] = x[i * BG_PLANT_N_STATE + k];
         bg_plant_f_kernel(xi, u + i * BG_PLANT_N_INPUT,
                           p + (np == 1 ? 0 : i) * BG_PLANT_N_PARAMETERS, out);
-        if (!bg_plant_finite(out, BG_PLANT_N_STATE)) return BG_PLANT_ERR_DOMAIN;
+        if (!bg_finite(out, BG_PLANT_N_STATE)) return BG_PLANT_ERR_DOMAIN;
         for (k = 0; k < BG_PLANT_N_STATE; ++k) xdot[i * BG_PLANT_N_STATE + k] = out[k];
     }
     return BG_PLANT_OK;
@@ -459,7 +461,7 @@ int bg_plant_jacobians(int64_t n, const double *x, const double *u, int64_t np, 
         for (k = 0; k < BG_PLANT_N_STATE; ++k) xi[k] = x[i * BG_PLANT_N_STATE + k];
         bg_plant_jacobians_kernel(xi, u + i * BG_PLANT_N_INPUT,
                                   p + (np == 1 ? 0 : i) * BG_PLANT_N_PARAMETERS, a, b);
-        if (!bg_plant_finite(a, 16) || !bg_plant_finite(b, 8)) return BG_PLANT_ERR_DOMAIN;
+        if (!bg_finite(a, 16) || !bg_finite(b, 8)) return BG_PLANT_ERR_DOMAIN;
         for (k = 0; k < 16; ++k) A[i * 16 + k] = a[k];
         for (k = 0; k < 8; ++k) B[i * 8 + k] = b[k];
     }
@@ -482,7 +484,7 @@ int bg_plant_rk4_step(int64_t n, const double *x, const double *u, int64_t np, c
         for (k = 0; k < BG_PLANT_N_STATE; ++k) xi[k] = x[i * BG_PLANT_N_STATE + k];
         bg_plant_rk4_kernel(xi, u + i * BG_PLANT_N_INPUT,
                             p + (np == 1 ? 0 : i) * BG_PLANT_N_PARAMETERS, &dt, out);
-        if (!bg_plant_finite(out, BG_PLANT_N_STATE)) return BG_PLANT_ERR_DOMAIN;
+        if (!bg_finite(out, BG_PLANT_N_STATE)) return BG_PLANT_ERR_DOMAIN;
         for (k = 0; k < BG_PLANT_N_STATE; ++k) xnext[i * BG_PLANT_N_STATE + k] = out[k];
     }
     return BG_PLANT_OK;

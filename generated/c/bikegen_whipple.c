@@ -1971,6 +1971,7 @@ static void bg_whipple_coefficients_kernel(const double *restrict in0, double *r
 
 /* ---- batch entry points ------------------------------------------------------------------ */
 
+/* 1 when all n values are finite, else 0 (templates/c/common.c, shared by the generated C). */
 static int bg_finite(const double *x, int64_t n)
 {
     int64_t i;
@@ -1981,6 +1982,7 @@ static int bg_finite(const double *x, int64_t n)
     }
     return 1;
 }
+
 
 int bg_whipple_canonical(int64_t n, const double *p, double *out)
 {

@@ -5001,14 +5001,18 @@ static void bg_wnl_lu_solve(int n, const double *lu, const int *piv, double *b)
     }
 }
 
-static int bg_wnl_finite(const double *x, int64_t n)
+/* 1 when all n values are finite, else 0 (templates/c/common.c, shared by the generated C). */
+static int bg_finite(const double *x, int64_t n)
 {
     int64_t i;
     for (i = 0; i < n; ++i) {
-        if (!isfinite(x[i])) return 0;
+        if (!isfinite(x[i])) {
+            return 0;
+        }
     }
     return 1;
 }
+
 
 /* ---- single-point building blocks ---------------------------------------------------------- */
 
@@ -5103,7 +5107,7 @@ static int bg_wnl_point(const double *q, const double *u_ind, const double *p,
         for (j = 0; j < 3; ++j) s += Tn[i * 3 + j] * r[j];
         udot[i] = s;
     }
-    if (!bg_wnl_finite(u, 8) || !bg_wnl_finite(udot, 8)) return BG_WNL_ERR_DOMAIN;
+    if (!bg_finite(u, 8) || !bg_finite(udot, 8)) return BG_WNL_ERR_DOMAIN;
     return BG_WNL_OK;
 }
 
@@ -5129,7 +5133,7 @@ static int bg_wnl_check_p(int64_t n, int64_t np, const double *p)
 {
     if (np != 1 && np != n) return BG_WNL_ERR_SIZE;
     if (p == NULL) return BG_WNL_ERR_NULL;
-    if (!bg_wnl_finite(p, np * BG_WNL_N_PARAMETERS)) return BG_WNL_ERR_NONFINITE;
+    if (!bg_finite(p, np * BG_WNL_N_PARAMETERS)) return BG_WNL_ERR_NONFINITE;
     return BG_WNL_OK;
 }
 
@@ -5138,7 +5142,7 @@ static int bg_wnl_check_torques(int64_t n, int64_t nt, const double *torques)
     if (nt == 0) return BG_WNL_OK;
     if (nt != 1 && nt != n) return BG_WNL_ERR_SIZE;
     if (torques == NULL) return BG_WNL_ERR_NULL;
-    if (!bg_wnl_finite(torques, nt * 3)) return BG_WNL_ERR_NONFINITE;
+    if (!bg_finite(torques, nt * 3)) return BG_WNL_ERR_NONFINITE;
     return BG_WNL_OK;
 }
 
@@ -5161,11 +5165,11 @@ int bg_wnl_constraint(int64_t n, const double *q, int64_t np, const double *p, d
     if (n == 0) return BG_WNL_OK;
     if ((rc = bg_wnl_check_p(n, np, p)) != BG_WNL_OK) return rc;
     if (q == NULL || A == NULL) return BG_WNL_ERR_NULL;
-    if (!bg_wnl_finite(q, n * 8)) return BG_WNL_ERR_NONFINITE;
+    if (!bg_finite(q, n * 8)) return BG_WNL_ERR_NONFINITE;
     for (i = 0; i < n; ++i) {
         bg_wnl_constraint_kernel(q + 8 * i, BG_WNL_ROW(p, np, i, BG_WNL_N_PARAMETERS), A + 40 * i);
     }
-    return bg_wnl_finite(A, n * 40) ? BG_WNL_OK : BG_WNL_ERR_DOMAIN;
+    return bg_finite(A, n * 40) ? BG_WNL_OK : BG_WNL_ERR_DOMAIN;
 }
 
 int bg_wnl_eom(int64_t n, const double *q, const double *u, int64_t np, const double *p,
@@ -5178,12 +5182,12 @@ int bg_wnl_eom(int64_t n, const double *q, const double *u, int64_t np, const do
     if ((rc = bg_wnl_check_p(n, np, p)) != BG_WNL_OK) return rc;
     if ((rc = bg_wnl_check_torques(n, nt, torques)) != BG_WNL_OK) return rc;
     if (q == NULL || u == NULL || M == NULL || F == NULL || Adu == NULL) return BG_WNL_ERR_NULL;
-    if (!bg_wnl_finite(q, n * 8) || !bg_wnl_finite(u, n * 8)) return BG_WNL_ERR_NONFINITE;
+    if (!bg_finite(q, n * 8) || !bg_finite(u, n * 8)) return BG_WNL_ERR_NONFINITE;
     for (i = 0; i < n; ++i) {
         bg_wnl_eom_kernel(q + 8 * i, u + 8 * i, BG_WNL_ROW(p, np, i, BG_WNL_N_PARAMETERS),
                           bg_wnl_torque_row(nt, torques, i), M + 64 * i, F + 8 * i, Adu + 5 * i);
     }
-    if (!bg_wnl_finite(M, n * 64) || !bg_wnl_finite(F, n * 8) || !bg_wnl_finite(Adu, n * 5)) {
+    if (!bg_finite(M, n * 64) || !bg_finite(F, n * 8) || !bg_finite(Adu, n * 5)) {
         return BG_WNL_ERR_DOMAIN;
     }
     return BG_WNL_OK;
@@ -5197,11 +5201,11 @@ int bg_wnl_holonomic(int64_t n, const double *q, int64_t np, const double *p, do
     if (n == 0) return BG_WNL_OK;
     if ((rc = bg_wnl_check_p(n, np, p)) != BG_WNL_OK) return rc;
     if (q == NULL || out == NULL) return BG_WNL_ERR_NULL;
-    if (!bg_wnl_finite(q, n * 8)) return BG_WNL_ERR_NONFINITE;
+    if (!bg_finite(q, n * 8)) return BG_WNL_ERR_NONFINITE;
     for (i = 0; i < n; ++i) {
         bg_wnl_holonomic_kernel(q + 8 * i, BG_WNL_ROW(p, np, i, BG_WNL_N_PARAMETERS), out + 2 * i);
     }
-    return bg_wnl_finite(out, n * 2) ? BG_WNL_OK : BG_WNL_ERR_DOMAIN;
+    return bg_finite(out, n * 2) ? BG_WNL_OK : BG_WNL_ERR_DOMAIN;
 }
 
 int bg_wnl_energy(int64_t n, const double *q, const double *u, int64_t np, const double *p,
@@ -5213,12 +5217,12 @@ int bg_wnl_energy(int64_t n, const double *q, const double *u, int64_t np, const
     if (n == 0) return BG_WNL_OK;
     if ((rc = bg_wnl_check_p(n, np, p)) != BG_WNL_OK) return rc;
     if (q == NULL || u == NULL || out == NULL) return BG_WNL_ERR_NULL;
-    if (!bg_wnl_finite(q, n * 8) || !bg_wnl_finite(u, n * 8)) return BG_WNL_ERR_NONFINITE;
+    if (!bg_finite(q, n * 8) || !bg_finite(u, n * 8)) return BG_WNL_ERR_NONFINITE;
     for (i = 0; i < n; ++i) {
         bg_wnl_energy_kernel(q + 8 * i, u + 8 * i, BG_WNL_ROW(p, np, i, BG_WNL_N_PARAMETERS),
                              out + 2 * i);
     }
-    return bg_wnl_finite(out, n * 2) ? BG_WNL_OK : BG_WNL_ERR_DOMAIN;
+    return bg_finite(out, n * 2) ? BG_WNL_OK : BG_WNL_ERR_DOMAIN;
 }
 
 int bg_wnl_pitch(int64_t n, const double *roll, const double *steer, int64_t np, const double *p,
@@ -5230,7 +5234,7 @@ int bg_wnl_pitch(int64_t n, const double *roll, const double *steer, int64_t np,
     if (n == 0) return BG_WNL_OK;
     if ((rc = bg_wnl_check_p(n, np, p)) != BG_WNL_OK) return rc;
     if (roll == NULL || steer == NULL || pitch == NULL) return BG_WNL_ERR_NULL;
-    if (!bg_wnl_finite(roll, n) || !bg_wnl_finite(steer, n)) return BG_WNL_ERR_NONFINITE;
+    if (!bg_finite(roll, n) || !bg_finite(steer, n)) return BG_WNL_ERR_NONFINITE;
     for (i = 0; i < n; ++i) {
         const double *pi = BG_WNL_ROW(p, np, i, BG_WNL_N_PARAMETERS);
         double q[8] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
@@ -5253,7 +5257,7 @@ int bg_wnl_dependent_speeds(int64_t n, const double *q, const double *u_ind, int
     if (n == 0) return BG_WNL_OK;
     if ((rc = bg_wnl_check_p(n, np, p)) != BG_WNL_OK) return rc;
     if (q == NULL || u_ind == NULL || u == NULL) return BG_WNL_ERR_NULL;
-    if (!bg_wnl_finite(q, n * 8) || !bg_wnl_finite(u_ind, n * 3)) return BG_WNL_ERR_NONFINITE;
+    if (!bg_finite(q, n * 8) || !bg_finite(u_ind, n * 3)) return BG_WNL_ERR_NONFINITE;
     for (i = 0; i < n; ++i) {
         double A[40], lu5[25];
         int piv5[5];
@@ -5261,7 +5265,7 @@ int bg_wnl_dependent_speeds(int64_t n, const double *q, const double *u_ind, int
         rc = bg_wnl_factor_dep(A, lu5, piv5);
         if (rc != BG_WNL_OK) return rc;
         bg_wnl_speeds(A, lu5, piv5, u_ind + 3 * i, u + 8 * i);
-        if (!bg_wnl_finite(u + 8 * i, 8)) return BG_WNL_ERR_DOMAIN;
+        if (!bg_finite(u + 8 * i, 8)) return BG_WNL_ERR_DOMAIN;
     }
     return BG_WNL_OK;
 }
@@ -5277,7 +5281,7 @@ int bg_wnl_state_derivatives(int64_t n, const double *q, const double *u_ind, in
     if ((rc = bg_wnl_check_p(n, np, p)) != BG_WNL_OK) return rc;
     if ((rc = bg_wnl_check_torques(n, nt, torques)) != BG_WNL_OK) return rc;
     if (q == NULL || u_ind == NULL || qdot == NULL || udot == NULL) return BG_WNL_ERR_NULL;
-    if (!bg_wnl_finite(q, n * 8) || !bg_wnl_finite(u_ind, n * 3)) return BG_WNL_ERR_NONFINITE;
+    if (!bg_finite(q, n * 8) || !bg_finite(u_ind, n * 3)) return BG_WNL_ERR_NONFINITE;
     for (i = 0; i < n; ++i) {
         rc = bg_wnl_point(q + 8 * i, u_ind + 3 * i, BG_WNL_ROW(p, np, i, BG_WNL_N_PARAMETERS),
                           bg_wnl_torque_row(nt, torques, i), qdot + 8 * i, udot + 8 * i);
@@ -5370,8 +5374,8 @@ int bg_wnl_simulate(const double *p, const double *q0, const double *u_ind0,
     if (p == NULL || q0 == NULL || u_ind0 == NULL || t == NULL || q == NULL || u == NULL) {
         return BG_WNL_ERR_NULL;
     }
-    if (!bg_wnl_finite(p, BG_WNL_N_PARAMETERS) || !bg_wnl_finite(q0, 8)
-        || !bg_wnl_finite(u_ind0, 3) || !bg_wnl_finite(tq, 3) || !bg_wnl_finite(t, nt)) {
+    if (!bg_finite(p, BG_WNL_N_PARAMETERS) || !bg_finite(q0, 8)
+        || !bg_finite(u_ind0, 3) || !bg_finite(tq, 3) || !bg_finite(t, nt)) {
         return BG_WNL_ERR_NONFINITE;
     }
     for (i = 1; i < nt; ++i) {

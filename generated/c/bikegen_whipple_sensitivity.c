@@ -7312,7 +7312,8 @@ static void bg_whipple_sensitivity_coefficient_jacobian_kernel(const double *res
 
 /* ---- batch entry points ------------------------------------------------------------------ */
 
-static int bg_sens_finite(const double *x, int64_t n)
+/* 1 when all n values are finite, else 0 (templates/c/common.c, shared by the generated C). */
+static int bg_finite(const double *x, int64_t n)
 {
     int64_t i;
     for (i = 0; i < n; ++i) {
@@ -7323,13 +7324,14 @@ static int bg_sens_finite(const double *x, int64_t n)
     return 1;
 }
 
+
 int bg_whipple_sensitivity_jacobian(int64_t n, const double *p, double *jac)
 {
     int64_t i;
     if (n < 0) return BG_ERR_SIZE;
     if (n == 0) return BG_OK;
     if (p == NULL || jac == NULL) return BG_ERR_NULL;
-    if (!bg_sens_finite(p, n * BG_NP)) return BG_ERR_NONFINITE;
+    if (!bg_finite(p, n * BG_NP)) return BG_ERR_NONFINITE;
     for (i = 0; i < n; ++i) {
         bg_whipple_sensitivity_coefficient_jacobian_kernel(p + i * BG_NP, jac + i * BG_NC * BG_NP);
     }
@@ -7349,7 +7351,7 @@ int bg_whipple_sensitivity_boundaries(int64_t n, const double *coef, const doubl
     if (n == 0) return BG_OK;
     if (coef == NULL || jac == NULL || weave == NULL || capsize == NULL || dweave == NULL
         || dcapsize == NULL) return BG_ERR_NULL;
-    if (!bg_sens_finite(coef, n * BG_NC) || !bg_sens_finite(jac, n * BG_NC * BG_NP))
+    if (!bg_finite(coef, n * BG_NC) || !bg_finite(jac, n * BG_NC * BG_NP))
         return BG_ERR_NONFINITE;
     for (i = 0; i < n; ++i) {
         const double *c = coef + i * BG_NC;
@@ -7395,9 +7397,9 @@ int bg_whipple_sensitivity_eigenvalues(int64_t npts, int64_t ndesigns, const dou
     if (npts == 0) return BG_OK;
     if (coef == NULL || jac == NULL || design == NULL || v == NULL || eig == NULL || out == NULL)
         return BG_ERR_NULL;
-    if (!bg_sens_finite(coef, ndesigns * BG_NC) || !bg_sens_finite(jac, ndesigns * BG_NC * BG_NP))
+    if (!bg_finite(coef, ndesigns * BG_NC) || !bg_finite(jac, ndesigns * BG_NC * BG_NP))
         return BG_ERR_NONFINITE;
-    if (!bg_sens_finite(v, npts) || !bg_sens_finite(eig, 8 * npts)) return BG_ERR_NONFINITE;
+    if (!bg_finite(v, npts) || !bg_finite(eig, 8 * npts)) return BG_ERR_NONFINITE;
     for (i = 0; i < npts; ++i) {
         if (design[i] < 0 || design[i] >= ndesigns) return BG_ERR_INDEX;
     }
