@@ -107,8 +107,30 @@ class LinearModel:
         speed = np.ascontiguousarray(np.broadcast_to(v, shape).flat[start:stop], dtype=np.float64)
         return design, speed
 
+    def _one_point(self, kind, P, v, backend):
+        """One design at one speed (a float) through the C grid kernel: the single-call path,
+        without the broadcasting and chunking machinery of :meth:`_per_point`."""
+        if not math.isfinite(v):
+            raise ValueError(f"parameter 'v': value is {v} (must be finite)")
+        coef = self.coefficient_table(P, "c")
+        speed = np.array([v])
+        if kind == "is_stable":
+            out = np.empty(1, dtype=np.uint8)
+            pointer = _clib._u8
+        else:
+            out = np.empty(4 if kind == "eigenvalues" else 5,
+                           dtype=np.complex128 if kind == "eigenvalues" else np.float64)
+            pointer = _clib._d
+        _clib.check(self._c(kind + "_grid")(1, _clib.ptr(coef), 1, _clib.ptr(speed), 0, 1,
+                                            _clib.ptr(out, pointer)), kind)
+        return out.view(bool).reshape(()) if kind == "is_stable" else out
+
     def _per_point(self, kind, p, v, backend, out=None):
         backend = self.backend(backend)
+        if out is None and backend == "c" and (type(v) is float or type(v) is int):
+            p = self.validate(p)
+            if p.shape == ():
+                return self._one_point(kind, p, float(v), backend)
         P, v, shape, grid = self._layout(p, v)
         coef = self.coefficient_table(P, backend)
         total = int(np.prod(shape, dtype=np.int64))

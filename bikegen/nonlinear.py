@@ -86,8 +86,12 @@ class Trajectory(typing.NamedTuple):
 
 
 def _p(arr):
-    """Address of a C-contiguous float64 / int64 array."""
-    return arr.ctypes.data
+    """Address of a C-contiguous float64 / int64 array (the buffer-protocol route is the cheap
+    one for writeable, non-empty arrays; read-only or empty ones go through ``ctypes.data``)."""
+    try:
+        return ctypes.addressof(ctypes.c_char.from_buffer(arr))
+    except (TypeError, ValueError):
+        return arr.ctypes.data
 
 
 # -- argument checks ------------------------------------------------------------------------
@@ -113,6 +117,22 @@ def _rows(x, shape, width):
     """(n, width) contiguous rows of x broadcast to shape + (width,)."""
     return np.ascontiguousarray(np.broadcast_to(x, tuple(shape) + (width,)),
                                 dtype=np.float64).reshape(-1, width)
+
+
+def _single_rows(arrays):
+    """(1, width) rows of the named (array, width) inputs when each is None or a C-contiguous
+    float64 vector of exactly that width with finite entries (one state: the single-call
+    fast path); None otherwise (the general path then validates and reports)."""
+    rows = {}
+    for name, (x, width) in arrays.items():
+        if x is None:
+            rows[name] = None
+        elif (type(x) is np.ndarray and width and x.shape == (width,) and x.dtype == np.float64
+              and x.flags.c_contiguous and math.isfinite(x.dot(x))):
+            rows[name] = x.reshape(1, width)
+        else:
+            return None
+    return rows
 
 
 def _positive(name, value, allow_inf=False):
@@ -295,6 +315,10 @@ class NonlinearModel:
         rows of each array and the broadcast shape."""
         backend = self.backend(backend)
         P = self._validate(p)
+        if P.shape == ():
+            rows = _single_rows(arrays)
+            if rows is not None:      # one design, one state: no broadcasting needed
+                return backend, P, P.table, rows, ()
         checked = {}
         shapes = [("parameters", P.shape)]
         for name, (x, width) in arrays.items():

@@ -8,7 +8,10 @@ can be reused in loops at no cost.
 
 import difflib
 import math
+import os
+import pathlib
 import re
+import sys
 import warnings
 
 import numpy as np
@@ -69,16 +72,54 @@ def _as_real_array(name, value):
     return arr
 
 
+def _scalar(name, value):
+    """``value`` as a float when it is a plain real number (int, float, numpy real scalar),
+    checked finite; None for anything else (arrays, lists, strings: the array path judges)."""
+    if type(value) is float or type(value) is int or isinstance(value, (np.floating, np.integer)):
+        x = float(value)
+        if not math.isfinite(x):
+            raise ValueError(f"parameter {name!r}: value is {x} (must be finite)")
+        return x
+    return None
+
+
 def _first_bad(name, arr, mask, problem):
+    if type(arr) is float:
+        if mask:
+            raise ValueError(f"parameter {name!r}: {problem} (value {arr!r})")
+        return
     if mask.any():
         idx = np.argwhere(mask)[0]
         where = "" if arr.ndim == 0 else f" at index {tuple(int(i) for i in idx)}"
-        raise ValueError(f"parameter {name!r}: {problem}{where} (value {arr[tuple(idx)]!r})")
+        raise ValueError(f"parameter {name!r}: {problem}{where} (value {float(arr[tuple(idx)])!r})")
 
 
 def as_speeds(v, name="v"):
     """Speeds as a float64 array, finite and real."""
     return _as_real_array(name, v)
+
+
+_OWN_DIRS = tuple(str(pathlib.Path(__file__).resolve().parent.parent / d) + os.sep
+                  for d in ("bikegen", "generated"))
+
+
+def _warn_caller(msg):
+    """A UserWarning attributed to the first caller outside bikegen/ and generated/."""
+    frame, level = sys._getframe(1), 2
+    while frame is not None and frame.f_code.co_filename.startswith(_OWN_DIRS):
+        frame, level = frame.f_back, level + 1
+    warnings.warn(msg, stacklevel=level)
+
+
+_NAME_SETS = {}
+
+
+def _name_set(names):
+    """frozenset of ``names`` (a tuple), built once per model."""
+    known = _NAME_SETS.get(names)
+    if known is None:
+        known = _NAME_SETS[names] = frozenset(names)
+    return known
 
 
 def validate(p, names, checks=None):
@@ -92,7 +133,9 @@ def validate(p, names, checks=None):
         return p
     if not hasattr(p, "keys"):
         raise TypeError(f"parameters must be a mapping of name -> value, got {type(p).__name__}")
-    unknown = [k for k in p.keys() if k not in names]
+    names = names if type(names) is tuple else tuple(names)
+    known = _name_set(names)
+    unknown = [k for k in p.keys() if k not in known]
     if unknown:
         hints = []
         for k in unknown:
@@ -104,6 +147,13 @@ def validate(p, names, checks=None):
     missing = [n for n in names if n not in p]
     if missing:
         raise ValueError("missing parameter(s): " + ", ".join(missing))
+    scalars = [_scalar(n, p[n]) for n in names]
+    if None not in scalars:
+        # one design of plain numbers (the common single-call case): checks on floats
+        arrays = dict(zip(names, scalars))
+        if checks is not None:
+            checks(arrays)
+        return Parameters(names, np.array([scalars]), ())
     arrays = {n: _as_real_array(n, p[n]) for n in names}
     try:
         shape = np.broadcast_shapes(*(a.shape for a in arrays.values()))
@@ -123,7 +173,7 @@ def check_positive(arrays, names, strict=True):
     ``strict`` is false), and the index of the offending element for arrays."""
     for n in names:
         a = arrays[n]
-        mask = (a <= 0) if strict else (a < 0)
+        mask = (a <= 0) if strict else (a < 0)     # a float or an array
         _first_bad(n, a, mask, "must be positive" if strict else "must not be negative")
 
 
@@ -131,12 +181,15 @@ def check_inertia(arrays, body, ixx, iyy, izz, ixz=None, strict=True):
     """Positive (semi)definite inertia tensor and the triangle inequality of its principal
     moments; small violations of the inequality (measured data) warn, larger ones raise."""
     a_xx, a_yy, a_zz = arrays[ixx], arrays[iyy], arrays[izz]
-    a_xz = arrays[ixz] if ixz is not None else np.zeros(())
+    a_xz = arrays[ixz] if ixz is not None else 0.0
+    label = f"{body} inertia ({ixx}, {iyy}, {izz}" + (f", {ixz})" if ixz else ")")
+    if all(type(x) is float for x in (a_xx, a_yy, a_zz, a_xz)):
+        _check_inertia_scalar(label, a_xx, a_yy, a_zz, a_xz, strict)
+        return
     a_xx, a_yy, a_zz, a_xz = np.broadcast_arrays(a_xx, a_yy, a_zz, a_xz)
     mean = 0.5 * (a_xx + a_zz)
     rad = np.hypot(0.5 * (a_xx - a_zz), a_xz)
     p1, p2, p3 = mean + rad, mean - rad, a_yy
-    label = f"{body} inertia ({ixx}, {iyy}, {izz}" + (f", {ixz})" if ixz else ")")
     if strict:
         bad = (p1 <= 0) | (p2 <= 0) | (p3 <= 0)
         problem = "is not positive definite"
@@ -158,7 +211,26 @@ def check_inertia(arrays, body, ixx, iyy, izz, ixz=None, strict=True):
                f"of the largest moment" + (f" at index {idx}" if idx else ""))
         if (excess > TRIANGLE_TOLERANCE * scale).any():
             raise ValueError(msg)
-        warnings.warn(msg, stacklevel=4)
+        _warn_caller(msg)
+
+
+def _check_inertia_scalar(label, a_xx, a_yy, a_zz, a_xz, strict):
+    """:func:`check_inertia` for one design of floats (same checks, same messages)."""
+    mean = 0.5 * (a_xx + a_zz)
+    rad = math.hypot(0.5 * (a_xx - a_zz), a_xz)
+    p1, p2, p3 = mean + rad, mean - rad, a_yy
+    bad = min(p1, p2, p3) <= 0 if strict else min(p1, p2, p3) < 0
+    if bad:
+        problem = "is not positive definite" if strict else "has a negative principal moment"
+        raise ValueError(f"{label} {problem}: principal moments {p1:.6g}, {p2:.6g}, {p3:.6g}")
+    scale = max(p1, p2, p3)
+    excess = max(p1 - p2 - p3, p2 - p1 - p3, p3 - p1 - p2)
+    if excess > 1e-12 * scale:
+        msg = (f"{label} breaks the triangle inequality of principal moments by "
+               f"{excess / scale:.2%} of the largest moment")
+        if excess > TRIANGLE_TOLERANCE * scale:
+            raise ValueError(msg)
+        _warn_caller(msg)
 
 
 _LINE = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*=\s*(\S+?)\s*(?:\+/-\s*(\S+))?\s*$")

@@ -1,0 +1,144 @@
+"""Single-call fast paths agree with the general (array) paths.
+
+One design at one speed given as a float, one design of plain numbers, and one nonlinear state
+given as float64 vectors each take a shorter route (bikegen.linear.LinearModel._one_point,
+bikegen.params.validate's scalar branch, bikegen.nonlinear._single_rows). The results must be
+bit-for-bit those of the general path (same C kernels on the same inputs), and the errors and
+warnings the same words, attributed to the caller.
+"""
+
+import math
+import random
+import warnings
+
+import numpy as np
+import pytest
+
+from bicycles import random_bicycle
+from generated import whipple, whipple_nonlinear
+
+pytestmark = pytest.mark.skipif(whipple.backend() != "c", reason="the fast paths are C only")
+
+SPEEDS = (0.0, 0.3, 4.292383, 5.0, 6.0242, 12.5, -3.0, 7)
+
+
+def _designs(n=25):
+    rng = random.Random(20261212)
+    return [whipple.benchmark_parameters()] + [random_bicycle(rng) for _ in range(n)]
+
+
+@pytest.mark.parametrize("kind", ["eigenvalues", "is_stable", "charpoly"])
+def test_one_point_equals_array_path(kind):
+    fn = getattr(whipple, kind)
+    for p in _designs():
+        P = whipple.parameters(p)
+        for v in SPEEDS:
+            fast = fn(P, v)
+            general = fn(P, np.array(float(v)))          # 0-d array: the broadcasting path
+            assert fast.shape == general.shape and fast.dtype == general.dtype
+            assert np.array_equal(fast, general), (kind, v)
+            from_dict = fn(p, v)                            # dict -> scalar validation
+            assert np.array_equal(from_dict, general)
+
+
+def test_one_point_rejects_bad_speed():
+    P = whipple.parameters(whipple.benchmark_parameters())
+    for bad in (math.nan, math.inf, -math.inf):
+        with pytest.raises(ValueError, match=r"parameter 'v': value is .* \(must be finite\)"):
+            whipple.eigenvalues(P, bad)
+        with pytest.raises(ValueError, match=r"parameter 'v': value is .* \(must be finite\)"):
+            whipple.is_stable(P, np.array(bad))
+
+
+def test_scalar_validation_table_equals_array_validation():
+    for p in _designs():
+        fast = whipple.parameters(p)
+        general = whipple.parameters({k: np.array(v) for k, v in p.items()})
+        assert fast.shape == general.shape == ()
+        assert np.array_equal(fast.table, general.table)
+        assert fast.table.dtype == np.float64 and fast.table.flags.c_contiguous
+
+
+def _bad_sets():
+    b = whipple.benchmark_parameters()
+    cases = {
+        "negative mass": dict(b, mB=-85.0),
+        "zero wheelbase": dict(b, w=0),
+        "nan": dict(b, rR=math.nan),
+        "inf": dict(b, IHxz=math.inf),
+        "negative wheel inertia": dict(b, IRxx=-0.01),
+        "frame inertia not PSD": dict(b, IBxz=20.0),
+        "triangle inequality far off": dict(b, IByy=100.0),
+        "steer axis tilt": dict(b, lam=2.0),
+        "numpy scalar types": dict(b, mB=np.float32(-1.0), w=np.int64(1)),
+    }
+    return cases
+
+
+@pytest.mark.parametrize("case", sorted(_bad_sets()))
+def test_scalar_validation_errors_read_as_array_errors(case):
+    p = _bad_sets()[case]
+    with pytest.raises((ValueError, TypeError)) as fast:
+        whipple.parameters(p)
+    with pytest.raises((ValueError, TypeError)) as general:
+        whipple.parameters({k: np.array(v) for k, v in p.items()})
+    assert type(fast.value) is type(general.value)
+    assert str(fast.value) == str(general.value)
+    assert "np.float" not in str(fast.value)        # plain numbers in messages
+
+
+def test_non_scalars_still_take_the_array_path():
+    b = whipple.benchmark_parameters()
+    for odd, err in ((True, TypeError), ("85", TypeError), (1 + 2j, TypeError),
+                     ([85.0, 80.0], None)):
+        p = dict(b, mB=odd)
+        if err is None:
+            assert whipple.parameters(p).shape == (2,)
+        else:
+            with pytest.raises(err, match="parameter 'mB'"):
+                whipple.parameters(p)
+
+
+def test_triangle_warning_names_the_caller_on_both_paths():
+    # a 2 % violation: warn, do not raise
+    p = whipple.benchmark_parameters()
+    p1 = 0.5 * (p["IBxx"] + p["IBzz"]) + math.hypot(0.5 * (p["IBxx"] - p["IBzz"]), p["IBxz"])
+    p2 = 0.5 * (p["IBxx"] + p["IBzz"]) - math.hypot(0.5 * (p["IBxx"] - p["IBzz"]), p["IBxz"])
+    b = dict(p, IByy=(p1 + p2) * 1.02)
+    for given in (b, {k: np.array([v]) for k, v in b.items()}):
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            whipple.eigenvalues(given, 5.0)
+        assert len(caught) == 1 and "triangle inequality" in str(caught[0].message), [str(c.message) for c in caught]
+        assert caught[0].filename == __file__
+
+
+def test_nonlinear_single_state_equals_general_path():
+    rng = np.random.default_rng(5)
+    for p in _designs(8):
+        P = whipple_nonlinear.parameters(p)
+        q = whipple_nonlinear.configuration(P, rng.uniform(-0.3, 0.3), rng.uniform(-0.5, 0.5))
+        ui = rng.normal(size=3)
+        T = rng.normal(size=3)
+        for torques in (None, T):
+            fast = whipple_nonlinear.state_derivatives(P, q, ui, torques)
+            general = whipple_nonlinear.state_derivatives(P, q[None, :], list(ui),
+                                                          None if torques is None else list(T))
+            for a, b in zip(fast, general):
+                assert a.shape == (8,) and b.shape == (1, 8)
+                assert np.array_equal(a, b[0])
+
+
+def test_nonlinear_single_state_checks_its_inputs():
+    P = whipple_nonlinear.parameters(whipple.benchmark_parameters())
+    q = whipple_nonlinear.configuration(P, 0.0, 0.0)
+    bad = q.copy()
+    bad[3] = math.nan
+    with pytest.raises(ValueError, match="q"):
+        whipple_nonlinear.state_derivatives(P, bad, np.zeros(3))
+    with pytest.raises(ValueError, match="u_ind"):
+        whipple_nonlinear.state_derivatives(P, q, np.zeros(4))
+    frozen = q.copy()
+    frozen.setflags(write=False)                   # read-only input: same result
+    assert np.array_equal(whipple_nonlinear.state_derivatives(P, frozen, np.ones(3))[1],
+                          whipple_nonlinear.state_derivatives(P, q, np.ones(3))[1])
