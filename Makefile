@@ -22,19 +22,29 @@ $(STAMP): pyproject.toml setup.py
 lib: $(STAMP)
 	$(PY) setup.py -q build_ext --inplace
 
-# derive re-runs only when a derivation module, a template or the toolchain pins changed
-DERIVE_INPUTS := $(shell find derive templates -type f -not -path '*__pycache__*') pyproject.toml
+# make derive, in two cached stages:
+#   expressions (SymPy derivations, CasADi functions, claims ledger -> build/expressions/*.pickle)
+#     re-run only when a file in derive/ or the toolchain pins changed;
+#   render (templates -> generated/, then the C library) re-run when a template changed too.
+EXPR_INPUTS   := $(shell find derive -type f -not -path '*__pycache__*') pyproject.toml
+EXPR_STAMP    := build/expressions.stamp
+RENDER_INPUTS := $(shell find templates -type f)
 DERIVE_STAMP  := build/derive.stamp
 
 derive: $(DERIVE_STAMP)
 
-$(DERIVE_STAMP): $(STAMP) $(DERIVE_INPUTS)
+$(EXPR_STAMP): $(STAMP) $(EXPR_INPUTS)
+	$(PY) -m derive.codegen --expressions
+	mkdir -p build && touch $@
+
+$(DERIVE_STAMP): $(EXPR_STAMP) $(RENDER_INPUTS)
 	$(PY) -m derive.codegen
 	$(MAKE) --no-print-directory lib
 	mkdir -p build && touch $@
 
+# CI: re-derive from scratch (no cache) and compare with the committed generated/
 derive-check: $(STAMP)
-	$(PY) -m derive.codegen --check
+	$(PY) -m derive.codegen --check --no-cache
 
 $(BUILD)/test_whipple: tests/c/test_whipple.c $(GEN_C)
 	mkdir -p $(BUILD)

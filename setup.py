@@ -4,7 +4,9 @@ The build is optional: without a working C compiler the install still succeeds a
 falls back to the generated numpy kernels (and says so once at run time).
 """
 
+import concurrent.futures
 import glob
+import os
 import sys
 
 from setuptools import Extension, setup
@@ -21,10 +23,35 @@ class OptionalBuildExt(build_ext):
             self._warn(exc)
 
     def build_extension(self, ext):
+        compile_one = self.compiler.compile
+        self.compiler.compile = self._changed_in_parallel(compile_one, ext)
         try:
             super().build_extension(ext)
         except Exception as exc:
             self._warn(exc)
+        finally:
+            self.compiler.compile = compile_one
+
+    def _changed_in_parallel(self, compile_one, ext):
+        """The compiler's compile(), run on the sources whose object file is missing or older
+        than the source or a header of generated/c, one compiler process per CPU."""
+        headers = glob.glob("generated/c/*.h")
+
+        def stale(source, obj):
+            if self.force or not os.path.exists(obj):
+                return True
+            return any(os.path.getmtime(dep) > os.path.getmtime(obj) for dep in [source] + headers)
+
+        def compile_changed(sources, output_dir=None, **kwargs):
+            objects = self.compiler.object_filenames(sources, output_dir=output_dir or "")
+            todo = [s for s, o in zip(sources, objects) if stale(s, o)]
+            with concurrent.futures.ThreadPoolExecutor(max(1, os.cpu_count() or 1)) as pool:
+                for _ in pool.map(lambda s: compile_one([s], output_dir=output_dir, **kwargs),
+                                  todo):
+                    pass
+            return objects
+
+        return compile_changed
 
     def get_export_symbols(self, ext):
         return []           # a ctypes library: no Python module init symbol
@@ -38,6 +65,7 @@ kernels = Extension(
     "bikegen._kernels",
     sources=sorted(glob.glob("generated/c/*.c")),
     include_dirs=["generated/c"],
+    depends=sorted(glob.glob("generated/c/*.h")),
     extra_compile_args=["-std=c99", "-O3", "-ffp-contract=off", "-fno-math-errno"],
     py_limited_api=False,
 )

@@ -9,14 +9,29 @@ Everything is rendered into a fresh temporary directory beside ``generated/`` an
 only when complete, so an interrupted run leaves the previous ``generated/`` intact. Output is
 deterministic: no timestamps, sorted iteration, SymPy's canonical argument order.
 
-Usage: ``python -m derive.codegen [--out DIR] [--check]`` (``--check``: exit 1 if DIR differs
-from what would be generated, writing nothing).
+Two stages, each cached (``make derive`` runs them as two Make rules):
+
+1. expressions: each target's ``files()`` -- the derivation, the CasADi functions and their
+   printed statements, the claims ledger -- pickled to ``build/expressions/<target>.pickle``
+   under a key made of the bytes of every file in ``derive/`` and the toolchain versions; a
+   cache whose key does not match is never used;
+2. render: the Jinja2 templates applied to those contexts.
+
+Changing a template therefore re-renders in about a second; changing a derivation module
+re-derives everything.
+
+Usage: ``python -m derive.codegen [--out DIR] [--check] [--no-cache] [--expressions]``
+(``--check``: exit 1 if DIR differs from what would be generated, writing nothing;
+``--no-cache``: derive from scratch, neither reading nor writing the cache;
+``--expressions``: run the first stage only).
 """
 
 import argparse
 import filecmp
+import hashlib
 import os
 import pathlib
+import pickle
 import shutil
 import sys
 import tempfile
@@ -30,6 +45,7 @@ from .progress import step
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 TEMPLATES = ROOT / "templates"
+CACHE = ROOT / "build" / "expressions"
 
 
 def toolchain():
@@ -71,29 +87,92 @@ def _json_filter(data, banner):
                       ensure_ascii=False)
 
 
-def render_all(out_dir, only=None):
-    """Derive and render the generated files of every target (or of the targets in ``only``)
-    into ``out_dir``."""
+def derivation_key():
+    """Hex digest of everything a target's ``files()`` may depend on: the bytes of every file
+    under derive/ (sorted by path) and the versions of Python and of the toolchain."""
+    h = hashlib.sha256(f"{sys.version}\n{toolchain()}\n".encode())
+    base = ROOT / "derive"
+    for path in sorted(p for p in base.rglob("*") if p.is_file()
+                       and "__pycache__" not in p.parts and p.suffix != ".pyc"):
+        h.update(str(path.relative_to(base)).encode() + b"\0")
+        h.update(path.read_bytes() + b"\0")
+    return h.hexdigest()
+
+
+def _atomic_write_bytes(path, data):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}-", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def expressions(name, key=None, use_cache=True):
+    """Stage 1 for target ``name``: {path: (template, context)} and the target's SOURCES, from
+    the cache when its key matches, else derived (and cached when ``use_cache``)."""
     import importlib
+    path = CACHE / f"{name}.pickle"
+    if use_cache:
+        key = key or derivation_key()
+        try:
+            with open(path, "rb") as fh:
+                cached = pickle.load(fh)
+            if cached.get("key") == key:
+                print(f"expressions of {name}: cached ({os.path.relpath(path, ROOT)})",
+                      file=sys.stderr)
+                return cached["files"], cached["sources"]
+        except (OSError, EOFError, pickle.UnpicklingError, AttributeError, ImportError,
+                KeyError, TypeError):
+            pass                      # missing, partial or from another version: derive
+    target = importlib.import_module(name)
+    files, sources = target.files(), list(target.SOURCES)
+    if use_cache:
+        _atomic_write_bytes(path, pickle.dumps({"key": key, "files": files, "sources": sources},
+                                               protocol=pickle.HIGHEST_PROTOCOL))
+    return files, sources
+
+
+def render_all(out_dir, only=None, use_cache=True):
+    """Derive (or load from the cache) and render the generated files of every target (or of
+    the targets in ``only``) into ``out_dir``."""
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(TEMPLATES)),
                              undefined=jinja2.StrictUndefined, keep_trailing_newline=True,
                              autoescape=False)
     env.filters["json"] = _json_filter
+    key = derivation_key() if use_cache else None
     files = {}
     for name in TARGETS:
         if only is not None and name not in only:
             continue
-        target = importlib.import_module(name)
-        for rel, (template, context) in target.files().items():
+        target_files, sources = expressions(name, key, use_cache)
+        for rel, (template, context) in target_files.items():
             if rel in files:
                 raise ValueError(f"{rel} is generated by two targets")
-            files[rel] = (template, context, target.SOURCES)
+            files[rel] = (template, context, sources)
     with step("render templates"):
         for rel, (template, context, sources) in sorted(files.items()):
             text = env.get_template(template).render(banner=banner(template, sources), **context)
             path = out_dir / rel
             path.parent.mkdir(parents=True, exist_ok=True)
             path.write_text(text, encoding="utf-8")
+
+
+def keep_unchanged_mtimes(new, old):
+    """Give files of ``new`` that are byte-identical to their counterparts in ``old`` the old
+    modification times, so that Make and the C build see only what really changed."""
+    if not old.is_dir():
+        return
+    for path in new.rglob("*"):
+        if not path.is_file() or "__pycache__" in path.parts:
+            continue
+        before = old / path.relative_to(new)
+        if before.is_file() and filecmp.cmp(path, before, shallow=False):
+            st = before.stat()
+            os.utime(path, ns=(st.st_atime_ns, st.st_mtime_ns))
 
 
 def same_tree(a, b):
@@ -122,7 +201,16 @@ def main(argv=None):
     ap.add_argument("--only", action="append", metavar="TARGET",
                     help="re-render only this target (e.g. derive.target_whipple), keeping the "
                          "other files of --out; for development, may be repeated")
+    ap.add_argument("--no-cache", action="store_true",
+                    help="derive from scratch: neither read nor write build/expressions/")
+    ap.add_argument("--expressions", action="store_true",
+                    help="run the expression stage only (fills build/expressions/)")
     args = ap.parse_args(argv)
+    if args.expressions:
+        key = derivation_key()
+        for name in TARGETS:
+            expressions(name, key)
+        return 0
     target = pathlib.Path(args.out).resolve()
     _recover(target)
     tmp = pathlib.Path(tempfile.mkdtemp(prefix=".generated-", dir=target.parent))
@@ -134,7 +222,7 @@ def main(argv=None):
             if target.exists():
                 shutil.copytree(target, tmp, dirs_exist_ok=True,
                                 ignore=shutil.ignore_patterns("__pycache__"))
-        render_all(tmp, only=args.only)
+        render_all(tmp, only=args.only, use_cache=not args.no_cache)
         if same_tree(tmp, target):
             print(f"{target} is up to date", file=sys.stderr)
             return 0
@@ -142,6 +230,7 @@ def main(argv=None):
             print(f"{target} is stale: run `make derive`", file=sys.stderr)
             return 1
         with step(f"swap into {target}"):
+            keep_unchanged_mtimes(tmp, target)
             old = target.with_name(target.name + ".old")
             if target.exists():
                 target.rename(old)

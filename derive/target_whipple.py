@@ -9,7 +9,7 @@ matrices so the polynomial shares their subexpressions).
 import casadi as ca
 
 from . import charpoly, linearize, parameters, sx
-from .codegen import TEMPLATES, program
+from .codegen import program
 from .progress import step
 
 SOURCES = ["derive/whipple.py", "derive/linearize.py", "derive/charpoly.py"]
@@ -71,8 +71,7 @@ def files():
     return {
         "c/bikegen_whipple.h": ("c/bikegen_whipple.h.j2", common),
         "c/bikegen_whipple.c": ("c/bikegen_whipple.c.j2", dict(
-            common, programs=[program(f, "c", _DOCS[f.name()]) for f in fns],
-            quartic_source=(TEMPLATES / "c" / "quartic.c").read_text())),
+            common, programs=[program(f, "c", _DOCS[f.name()]) for f in fns])),
         "whipple.py": ("python/whipple.py.j2", dict(
             common, programs=[program(f, "numpy", _DOCS[f.name()]) for f in fns])),
         "__init__.py": ("python/__init__.py.j2", {}),
