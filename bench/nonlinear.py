@@ -400,17 +400,18 @@ def _run(table, quick, wnl, timeit):
         t_single = table.add(g1, "pydy rhs (cython), single call", "per call",
                              timeit(lambda: rhs(x0, 0.0, r0, pv), repeat=5, number=2000), 1)
     table.add(g1, f"whipple_nonlinear.state_derivatives, batched ({backend})", "per state",
-              timeit(lambda: wnl.state_derivatives(P, q, ui), repeat=5), n, ref=_ref(t_loop))
+              timeit(lambda: wnl.state_derivatives(P, q, ui), repeat=5), n, ref=_ref(t_loop),
+              goal=("ratio", 5) if t_loop else None)
     table.add(g1, f"state_derivatives, single call, parameters(p) ({backend})", "per call",
               timeit(lambda: wnl.state_derivatives(P, Q0, U0), repeat=5, number=2000), 1,
-              ref=_ref(t_single))
+              ref=_ref(t_single), goal=("time", 20e-6))
     if backend == "c":
         fast = wnl.rhs(P)
         table.add(g1, "whipple_nonlinear.rhs(p), single call (C)", "per call",
                   timeit(lambda: fast(Q0, U0), repeat=5, number=5000), 1, ref=_ref(t_single))
     table.add(g1, "state_derivatives, single call, p a dict", "per call",
               timeit(lambda: wnl.state_derivatives(p, Q0, U0), repeat=5, number=500), 1,
-              ref=_ref(t_single))
+              ref=_ref(t_single), goal=("time", 50e-6))
     sub = min(n, 10**4)
     qs, us = q[:sub], ui[:sub]
     table.add(g1, "state_derivatives, batched (numpy backend)", "per state",
@@ -506,11 +507,11 @@ def _run(table, quick, wnl, timeit):
                      f"{np.max(np.abs(u_dep[[2, 4, 7]] - y[-1, 7:])):.1e}, energy change "
                      f"{(Kp + Vp) - (K0 + V0):+.2e} J")
     for note in notes:
-        print(f"({note})")
+        table.note(note)
     if pydy:
-        print("(nonlinear: ratios are the pydy row's time / this row's time: batched rows against "
-              "the pydy loop, single calls against the pydy single call, simulations against "
-              "pydy + RK45)")
+        table.note("nonlinear: ratios are the pydy row's time / this row's time: batched rows "
+                   "against the pydy loop, single calls against the pydy single call, "
+                   "simulations against pydy + RK45")
 
 
 def main(argv=None):

@@ -39,29 +39,72 @@ def timeit(fn, repeat=5, number=1):
 
 
 class Table:
+    """Rows (median, min, max per unit; ratio against a reference), notes, and the goals of the
+    performance issue: ``goal=("ratio", 30)`` means the ratio should be at least 30x,
+    ``goal=("time", 20e-6)`` that the median should be under 20 us. Goals are reported, never
+    asserted."""
+
     def __init__(self):
         self.rows = []
+        self.notes = []
+        self.lines = []
 
-    def add(self, group, name, per, stats, unit_count, ref=None):
+    def add(self, group, name, per, stats, unit_count, ref=None, goal=None):
         med, lo, hi = (s / unit_count for s in stats)
-        self.rows.append(dict(group=group, name=name, per=per, median=med, min=lo, max=hi, ref=ref))
+        self.rows.append(dict(group=group, name=name, per=per, median=med, min=lo, max=hi, ref=ref,
+                              goal=goal))
         return med
 
-    def show(self):
+    def note(self, text):
+        """A parenthesized note: printed now, kept for bench/results.md."""
+        self.notes.append(text)
+        print(f"({text})", flush=True)
+
+    def line(self, text):
+        """A result line printed after the table (memory, make derive)."""
+        self.lines.append(text)
+        print(text, flush=True)
+
+    def _cells(self):
         base = {}
         for r in self.rows:
             if r["ref"] is None:
                 base.setdefault(r["group"], r["median"])
-        print(f"\n{'benchmark':<58} {'median':>11} {'min':>11} {'max':>11} {'ratio':>9}")
-        group = None
         for r in self.rows:
+            ref = base.get(r["group"]) if r["ref"] is None else r["ref"]
+            ratio = None if ref in (None, 0) else ref / r["median"]
+            shown = "" if ratio is None else f"{ratio:.2f}x" if ratio < 10 else f"{ratio:.1f}x"
+            yield r, shown, _goal_text(r["goal"], ratio, r["median"])
+
+    def show(self):
+        print(f"\n{'benchmark':<58} {'median':>10} {'min':>10} {'max':>10} {'ratio':>8}  goal")
+        group = None
+        for r, ratio, goal in self._cells():
             if r["group"] != group:
                 group = r["group"]
                 print(f"-- {group}")
-            ref = base.get(r["group"]) if r["ref"] is None else r["ref"]
-            ratio = "" if ref in (None, 0) else f"{ref / r['median']:8.1f}x"
-            print(f"   {r['name'] + ' [' + r['per'] + ']':<55} {fmt(r['median']):>11} "
-                  f"{fmt(r['min']):>11} {fmt(r['max']):>11} {ratio:>9}")
+            print(f"   {r['name'] + ' [' + r['per'] + ']':<55} {fmt(r['median']):>10} "
+                  f"{fmt(r['min']):>10} {fmt(r['max']):>10} {ratio:>8}  {goal}")
+
+    def markdown(self):
+        out = ["| benchmark | median | min | max | ratio | goal |", "|---|---:|---:|---:|---:|---|"]
+        group = None
+        for r, ratio, goal in self._cells():
+            if r["group"] != group:
+                group = r["group"]
+                out.append(f"| **{group}** | | | | | |")
+            out.append(f"| {r['name']} [{r['per']}] | {fmt(r['median'])} | {fmt(r['min'])} | "
+                       f"{fmt(r['max'])} | {ratio} | {goal} |")
+        return "\n".join(out)
+
+
+def _goal_text(goal, ratio, median):
+    if goal is None:
+        return ""
+    kind, value = goal
+    if kind == "ratio":
+        return f">= {value:g}x: " + ("met" if ratio is not None and ratio >= value else "MISSED")
+    return f"< {fmt(value)}: " + ("met" if median < value else "MISSED")
 
 
 def fmt(seconds):
@@ -89,11 +132,13 @@ def sweep(table, n_designs, n_speeds, quick):
     eig_buf = np.empty((n_designs, n_speeds, 4), dtype=complex)
     ok_buf = np.empty((n_designs, n_speeds), dtype=bool)
     table.add(group, "whipple.eigenvalues (C), out= buffer reused", "per point",
-              timeit(lambda: whipple.eigenvalues(P, v, out=eig_buf), repeat=5), npts, ref=t_np)
+              timeit(lambda: whipple.eigenvalues(P, v, out=eig_buf), repeat=5), npts, ref=t_np,
+              goal=("ratio", 30))
     table.add(group, "whipple.eigenvalues (C), new output array", "per point",
               timeit(lambda: whipple.eigenvalues(P, v), repeat=3), npts, ref=t_np)
     table.add(group, "whipple.is_stable (C), out= buffer reused", "per point",
-              timeit(lambda: whipple.is_stable(P, v, out=ok_buf), repeat=5), npts, ref=t_np)
+              timeit(lambda: whipple.is_stable(P, v, out=ok_buf), repeat=5), npts, ref=t_np,
+              goal=("ratio", 300))
     table.add(group, "whipple.is_stable (C), new output array", "per point",
               timeit(lambda: whipple.is_stable(P, v), repeat=5), npts, ref=t_np)
     table.add(group, "whipple.eigenvalues incl. validation + coefficients", "per point",
@@ -119,26 +164,9 @@ def sweep(table, n_designs, n_speeds, quick):
         table.add(group, "BicycleParameters Meijaard2007Model.calc_eigen", "per point",
                   timeit(bp, repeat=3), nd_bp * nv_bp, ref=t_np)
     except Exception as exc:  # not installed or API differs: say so
-        print(f"(BicycleParameters not measured: {type(exc).__name__}: {exc})")
+        table.note(f"BicycleParameters not measured: {type(exc).__name__}: {exc}")
 
-    # multi-core
-    group2 = f"multi-core: whipple.eigenvalues, {npts} points"
-    os.environ["BIKEGEN_NUM_THREADS"] = "1"
-    t1 = table.add(group2, "eigenvalues, BIKEGEN_NUM_THREADS=1, out= reused", "per point",
-                   timeit(lambda: whipple.eigenvalues(P, v, out=eig_buf), repeat=11), npts)
-    ncpu = os.cpu_count() or 1
-    os.environ["BIKEGEN_NUM_THREADS"] = str(ncpu)
-    table.add(group2, f"eigenvalues, BIKEGEN_NUM_THREADS={ncpu}, out= reused", "per point",
-              timeit(lambda: whipple.eigenvalues(P, v, out=eig_buf), repeat=11), npts, ref=t1)
-    table.add(group2, f"eigenvalues, BIKEGEN_NUM_THREADS={ncpu}, new output array", "per point",
-              timeit(lambda: whipple.eigenvalues(P, v), repeat=3), npts, ref=t1)
-    os.environ["BIKEGEN_NUM_THREADS"] = "1"
-    t1s = table.add(group2, "is_stable, BIKEGEN_NUM_THREADS=1, out= reused", "per point",
-                    timeit(lambda: whipple.is_stable(P, v, out=ok_buf), repeat=5), npts)
-    os.environ["BIKEGEN_NUM_THREADS"] = str(ncpu)
-    table.add(group2, f"is_stable, BIKEGEN_NUM_THREADS={ncpu}, out= reused", "per point",
-              timeit(lambda: whipple.is_stable(P, v, out=ok_buf), repeat=5), npts, ref=t1s)
-    os.environ["BIKEGEN_NUM_THREADS"] = "1"
+    multicore(table, P, v, eig_buf, ok_buf, quick)
 
     # boundaries: locating them by an eigenvalue scan versus the closed form
     group3 = f"stability boundaries of {n_designs} designs"
@@ -151,7 +179,137 @@ def sweep(table, n_designs, n_speeds, quick):
                        timeit(scan, repeat=3), n_designs)
     table.add(group3, "whipple.boundaries (closed form)", "per design",
               timeit(lambda: whipple.boundaries(P), repeat=5), n_designs, ref=t_scan)
-    print(f"(time units: per point / per design; ratios: reference time / this time)")
+    table.note("time units: per point / per design; ratios: reference time / this time")
+
+
+def _cpu_time():
+    return time.process_time()
+
+
+def multicore(table, P, v, eig_buf, ok_buf, quick):
+    """1 thread against all CPUs on the same sweep, measured in interleaved pairs (so that a
+    noisy spell of the host hits both), with the CPU time the threads got, and the machine's
+    own ceiling for this kernel in the same run: two independent single-thread processes at
+    once (no shared pool, no shared memory)."""
+    from generated import whipple
+    npts = P.table.shape[0] * v.size
+    ncpu = os.cpu_count() or 1
+    group = f"multi-core: whipple.eigenvalues, {npts} points"
+    pairs = 5 if quick else 21
+    one, many, util = [], [], []
+    for threads in ("1", str(ncpu)):                      # warm both (pool, caches)
+        os.environ["BIKEGEN_NUM_THREADS"] = threads
+        whipple.eigenvalues(P, v, out=eig_buf)
+    for _ in range(pairs):
+        for threads, bucket in (("1", one), (str(ncpu), many)):
+            os.environ["BIKEGEN_NUM_THREADS"] = threads
+            c0, t0 = _cpu_time(), time.perf_counter()
+            whipple.eigenvalues(P, v, out=eig_buf)
+            dt = time.perf_counter() - t0
+            bucket.append(dt)
+            if bucket is many:
+                util.append((_cpu_time() - c0) / dt)
+    stats = lambda xs: (statistics.median(xs), min(xs), max(xs))   # noqa: E731
+    t1 = table.add(group, "eigenvalues, BIKEGEN_NUM_THREADS=1, out= reused", "per point",
+                   stats(one), npts)
+    table.add(group, f"eigenvalues, BIKEGEN_NUM_THREADS={ncpu}, out= reused", "per point",
+              stats(many), npts, ref=t1,
+              goal=("ratio", 1.8) if ncpu == 2 and not quick else None)   # quick: one thread
+    os.environ["BIKEGEN_NUM_THREADS"] = str(ncpu)
+    table.add(group, f"eigenvalues, BIKEGEN_NUM_THREADS={ncpu}, new output array", "per point",
+              timeit(lambda: whipple.eigenvalues(P, v), repeat=3), npts, ref=t1)
+    os.environ["BIKEGEN_NUM_THREADS"] = "1"
+    group = f"multi-core: whipple.is_stable, {npts} points"
+    t1s = table.add(group, "is_stable, BIKEGEN_NUM_THREADS=1, out= reused", "per point",
+                    timeit(lambda: whipple.is_stable(P, v, out=ok_buf), repeat=5), npts)
+    os.environ["BIKEGEN_NUM_THREADS"] = str(ncpu)
+    table.add(group, f"is_stable, BIKEGEN_NUM_THREADS={ncpu}, out= reused (one thread "
+              "below 8M points)", "per point",
+              timeit(lambda: whipple.is_stable(P, v, out=ok_buf), repeat=5), npts, ref=t1s)
+    os.environ["BIKEGEN_NUM_THREADS"] = "1"
+    paired = statistics.median(a / b for a, b in zip(one, many))
+    ceiling = _process_ceiling(ncpu, 3 if quick else 8)
+    table.note(f"multi-core, {pairs} interleaved pairs of 1 and {ncpu} threads: median of the "
+               f"paired ratios {paired:.2f}x, ratio of the best times {min(one) / min(many):.2f}x; "
+               f"CPU time / wall time of the {ncpu}-thread runs: median "
+               f"{statistics.median(util):.2f} (ideal {ncpu}); the machine's own ceiling for "
+               f"this kernel in this run ({ncpu} independent single-thread processes at once "
+               f"vs one alone): {ceiling}")
+
+
+_WORKER = """
+import os, sys, time, random
+os.environ["BIKEGEN_NUM_THREADS"] = "1"
+sys.path[:0] = [{root!r}, {tests!r}]
+import numpy as np
+from generated import whipple
+from bicycles import random_bicycle, stack
+rng = random.Random(1)
+P = whipple.parameters(stack([random_bicycle(rng) for _ in range({n})], ({n}, 1)))
+v = np.linspace(0.0, 10.0, {n})[None, :]
+buf = np.empty(({n}, {n}, 4), dtype=complex)
+whipple.eigenvalues(P, v, out=buf)
+sys.stdout.write("ready\\n"); sys.stdout.flush(); sys.stdin.readline()
+t0 = time.perf_counter()
+for _ in range({sweeps}):
+    whipple.eigenvalues(P, v, out=buf)
+print(time.perf_counter() - t0)
+"""
+
+
+def _process_ceiling(nproc, sweeps, n=1000):
+    """Throughput of ``nproc`` single-thread processes running the sweep at the same moment,
+    over one process alone: what the host gives this kernel, with no threading code at all."""
+    code = _WORKER.format(root=str(ROOT), tests=str(ROOT / "tests"), n=n, sweeps=sweeps)
+
+    def launch(k):
+        procs = [subprocess.Popen([sys.executable, "-c", code], stdin=subprocess.PIPE,
+                                  stdout=subprocess.PIPE, text=True) for _ in range(k)]
+        for p in procs:                         # all set up before any starts timing
+            p.stdout.readline()
+        for p in procs:
+            p.stdin.write("go\n")
+            p.stdin.flush()
+        times = [float(p.communicate()[0]) for p in procs]
+        return max(times)
+    try:
+        alone = min(launch(1) for _ in range(2))
+        together = min(launch(nproc) for _ in range(2))
+    except (OSError, ValueError) as exc:
+        return f"not measured ({type(exc).__name__}: {exc})"
+    return f"{nproc * alone / together:.2f}x"
+
+
+def calls(table):
+    """Single-point call overhead (the goal: < 20 us with validated parameters, < 50 us from a
+    plain dict), against numpy and BicycleParameters doing the same one point."""
+    from generated import whipple
+    group = "single calls: one design at one speed, 1 thread"
+    os.environ["BIKEGEN_NUM_THREADS"] = "1"
+    p = whipple.benchmark_parameters()
+    P = whipple.parameters(p)
+    A, _ = whipple.state_space(P, 5.0)
+    t_np = table.add(group, "numpy.linalg.eigvals of one prebuilt 4 x 4", "per call",
+                     timeit(lambda: np.linalg.eigvals(A), repeat=5, number=2000), 1)
+    for name, fn, args, goal in (
+            ("whipple.eigenvalues(P, 5.0), P = parameters(p)", whipple.eigenvalues, (P, 5.0),
+             20e-6),
+            ("whipple.is_stable(P, 5.0)", whipple.is_stable, (P, 5.0), 20e-6),
+            ("whipple.eigenvalues(p, 5.0), p a plain dict", whipple.eigenvalues, (p, 5.0), 50e-6),
+            ("whipple.is_stable(p, 5.0), p a plain dict", whipple.is_stable, (p, 5.0), 50e-6),
+            ("whipple.boundaries(P)", whipple.boundaries, (P,), None),
+            ("whipple.parameters(p) (validation alone)", whipple.parameters, (p,), None)):
+        table.add(group, name, "per call",
+                  timeit(lambda: fn(*args), repeat=5, number=2000 if goal != 50e-6 else 500), 1,
+                  ref=t_np, goal=None if goal is None else ("time", goal))
+    try:
+        from bicycleparameters.models import Meijaard2007Model
+        from bicycleparameters.parameter_sets import Meijaard2007ParameterSet
+        model = Meijaard2007Model(Meijaard2007ParameterSet(dict(p, v=0.0), True))
+        table.add(group, "BicycleParameters calc_eigen(v=5.0)", "per call",
+                  timeit(lambda: model.calc_eigen(v=5.0), repeat=5, number=200), 1, ref=t_np)
+    except Exception as exc:
+        table.note(f"BicycleParameters single call not measured: {type(exc).__name__}: {exc}")
 
 
 def memory(table, npts):
@@ -171,24 +329,77 @@ def memory(table, npts):
         _, peak = tracemalloc.get_traced_memory()
         tracemalloc.stop()
         extra = peak - out.nbytes
-        print(f"memory: {name} over {out.shape[0] * out.shape[1]:.3g} points: output "
-              f"{out.nbytes / 2**20:.0f} MiB, peak beyond output {extra / 2**20:.1f} MiB, "
-              f"{dt:.2f} s")
+        table.line(f"memory: {name} over {out.shape[0] * out.shape[1]:.3g} points: output "
+                   f"{out.nbytes / 2**20:.0f} MiB, peak beyond output {extra / 2**20:.1f} MiB "
+                   f"(goal < 200 MB: {'met' if extra < 200e6 else 'MISSED'}), {dt:.2f} s")
         del out
 
 
-def derive_times():
-    env = dict(os.environ, PYTHONHASHSEED="0")
+def _timed(cmd, env):
     t0 = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "derive.codegen", "--check"], cwd=ROOT, env=env,
-                   check=False, capture_output=True)
-    cold = time.perf_counter() - t0
-    subprocess.run(["make", "-s", "derive"], cwd=ROOT, env=env, check=False, capture_output=True)
-    t0 = time.perf_counter()       # second run: nothing changed since the first
-    subprocess.run(["make", "-s", "derive"], cwd=ROOT, env=env, check=False, capture_output=True)
-    noop = time.perf_counter() - t0
-    print(f"make derive: cold (full derivation and render) {cold:.1f} s; "
-          f"no-op (nothing changed) {noop:.2f} s")
+    proc = subprocess.run(cmd, cwd=ROOT, env=env, check=False, capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} failed: {proc.stderr[-500:]}")
+    return time.perf_counter() - t0
+
+
+def derive_times(table):
+    """make derive: from scratch, a template edited (render + the one C file), a no-op; and the
+    C library rebuilt from scratch. The edited template is restored (and re-rendered) after."""
+    env = dict(os.environ, PYTHONHASHSEED="0")
+    make = ["make", "-s", "derive"]
+    cold = _timed([sys.executable, "-m", "derive.codegen", "--check", "--no-cache"], env)
+    _timed(make, env)                        # fill the expression cache, bring stamps up to date
+    template = ROOT / "templates" / "c" / "bikegen_plant.c.j2"
+    original = template.read_bytes()
+    try:
+        template.write_bytes(original + b"/* bench: a template edit */\n")
+        edited = _timed(make, env)
+    finally:
+        template.write_bytes(original)
+    restored = _timed(make, env)
+    noop = _timed(make, env)
+    lib = _timed([sys.executable, "setup.py", "-q", "build_ext", "--inplace", "--force"], env)
+    ok = lambda t, goal: "met" if t <= goal else "MISSED"     # noqa: E731
+    table.line(f"make derive: cold (full derivation and render, no cache) {cold:.1f} s "
+               f"(goal <= 90 s: {ok(cold, 90)}); one template edited {edited:.2f} s, and restored "
+               f"{restored:.2f} s (goal <= 5 s: {ok(max(edited, restored), 5)}); no-op "
+               f"{noop:.2f} s (goal <= 2 s: {ok(noop, 2)}); C library rebuilt from scratch "
+               f"{lib:.1f} s")
+
+
+def machine():
+    model = "unknown CPU"
+    try:
+        for text in pathlib.Path("/proc/cpuinfo").read_text().splitlines():
+            if text.startswith("model name"):
+                model = text.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return model
+
+
+def write_results(table, path, header):
+    text = "\n".join([
+        "# `make bench` results",
+        "",
+        "Written by `bench/run.py` (see bench/README.md for how to read it); numbers from one run.",
+        "",
+        *[f"- {h}" for h in header],
+        "",
+        table.markdown(),
+        "",
+        "Notes:",
+        "",
+        *[f"- {n}" for n in table.notes],
+        "",
+        *[f"- {line}" for line in table.lines],
+        "",
+    ])
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text, encoding="utf-8")
+    os.replace(tmp, path)
 
 
 def main(argv=None):
@@ -196,21 +407,31 @@ def main(argv=None):
     ap.add_argument("--quick", action="store_true", help="smaller sizes (a smoke run)")
     ap.add_argument("--no-derive", action="store_true")
     ap.add_argument("--json", help="also write the rows to this file")
+    ap.add_argument("--results", default=str(ROOT / "bench" / "results.md"),
+                    help="markdown copy of the results (default bench/results.md; '' for none)")
     args = ap.parse_args(argv)
     from generated import whipple
-    print(f"bikegen bench: backend {whipple.backend()}, {os.cpu_count()} CPUs, numpy {np.__version__}")
+    import datetime
+    header = [f"{datetime.date.today().isoformat()}, {machine()}, {os.cpu_count()} CPUs",
+              f"bikegen backend {whipple.backend()}; Python {sys.version.split()[0]}, "
+              f"numpy {np.__version__}" + ("; --quick sizes" if args.quick else "")]
+    print("bikegen bench: " + "; ".join(header))
     table = Table()
     n = 200 if args.quick else 1000
     sweep(table, n, n, args.quick)
+    calls(table)
     extra = [m for m in ("nonlinear",) if (ROOT / "bench" / f"{m}.py").exists()]
     for name in extra:
         __import__(f"bench.{name}", fromlist=["run"]).run(table, args.quick)
     table.show()
     memory(table, 10**6 if args.quick else 10**7)
     if not args.no_derive:
-        derive_times()
+        derive_times(table)
     if args.json:
         pathlib.Path(args.json).write_text(json.dumps(table.rows, indent=1))
+    if args.results:
+        write_results(table, pathlib.Path(args.results), header)
+        print(f"written to {args.results}")
     return 0
 
 
