@@ -23,7 +23,8 @@ numpy (bikegen/nonlinear.py).
 import casadi as ca
 import sympy as sp
 
-from . import parameters, printer, sx, whipple
+from . import parameters, sx, whipple
+from .codegen import program
 from .progress import step
 
 SOURCES = ["derive/whipple.py", "derive/target_nonlinear.py"]
@@ -90,21 +91,12 @@ def functions(model=None):
 
 def _program(fn, backend):
     if backend == "c":
-        prog = printer.print_function(fn, "c")
-        prog.signature = ", ".join(
-            [f"const double *restrict in{i}" for i in range(fn.n_in())]
-            + [f"double *restrict out{i}" for i in range(fn.n_out())])
-        prog.void_inputs = [f"in{i}" for i in range(fn.n_in())]
-    else:
-        names = [fn.name_in(i) for i in range(fn.n_in())]
-        outs = [fn.name_out(i) for i in range(fn.n_out())]
-        prog = printer.print_function(fn, "numpy", inputs=[f"{n}[{{k}}]" for n in names],
-                                      outputs=[f"{o}[{{k}}]" for o in outs])
-        prog.signature = ", ".join(names)
-        prog.void_inputs = []
-    prog.doc = _DOCS[fn.name()]
-    prog.work_declaration = ", ".join(f"w{k}" for k in range(max(prog.n_work, 1)))
-    prog.n_instructions = fn.n_instructions()
+        return program(fn, "c", _DOCS[fn.name()])
+    names = [fn.name_in(i) for i in range(fn.n_in())]
+    outs = [fn.name_out(i) for i in range(fn.n_out())]
+    prog = program(fn, "numpy", _DOCS[fn.name()], inputs=[f"{n}[{{k}}]" for n in names],
+                   outputs=[f"{o}[{{k}}]" for o in outs])
+    prog.signature = ", ".join(names)
     return prog
 
 

@@ -11,7 +11,8 @@ Three CasADi functions of the state x (4), the input u (2) and the parameters p 
 
 import casadi as ca
 
-from . import plant, printer, sx
+from . import plant, sx
+from .codegen import program
 from .progress import step
 
 SOURCES = ["derive/plant.py", "derive/target_plant.py"]
@@ -51,15 +52,9 @@ def functions():
 
 
 def _program(fn, backend):
-    if backend == "c":
-        prog = printer.print_function(fn, "c")
-    else:
-        names = ["x[{k}]", "u[{k}]", "p[{k}]", "dt"][:fn.n_in()]
-        outs = ["out[{k}]"] if fn.n_out() == 1 else ["out[{k}]", "out1[{k}]"]
-        prog = printer.print_function(fn, "numpy", inputs=names, outputs=outs)
-    prog.doc = _DOCS[fn.name()]
-    prog.work_declaration = ", ".join(f"w{k}" for k in range(max(prog.n_work, 1)))
-    return prog
+    names = ["x[{k}]", "u[{k}]", "p[{k}]", "dt"][:fn.n_in()]
+    outs = ["out[{k}]"] if fn.n_out() == 1 else ["out[{k}]", "out1[{k}]"]
+    return program(fn, backend, _DOCS[fn.name()], inputs=names, outputs=outs)
 
 
 def files():

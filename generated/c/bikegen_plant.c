@@ -6,12 +6,14 @@
 
 /* ---- kernels printed from CasADi SX by derive/printer.py ---------------------------------- */
 
-/* x' = f(x, u, p): eq. (7) with the motor models (8), state form (9) */
-static void bg_plant_f_kernel(const double *restrict in0, const double *restrict in1,
-                              const double *restrict in2, double *restrict out0)
+/* x' = f(x, u, p): eq. (7) with the motor models (8), state form (9) (52 instructions) */
+static void bg_plant_f_kernel(
+    const double *restrict in0,
+    const double *restrict in1,
+    const double *restrict in2,
+    double *restrict out0)
 {
     double w0, w1, w2, w3, w4, w5, w6, w7, w8, w9, w10, w11, w12;
-    (void) in0; (void) in1; (void) in2;
     w0 = in0[1];
     out0[0] = w0;
     w0 = in2[0];
@@ -66,13 +68,15 @@ static void bg_plant_f_kernel(const double *restrict in0, const double *restrict
     out0[3] = w5;
 }
 
-/* A = df/dx (row-major 4 x 4) and B = df/du (row-major 4 x 2), CasADi AD */
-static void bg_plant_jacobians_kernel(const double *restrict in0, const double *restrict in1,
-                                      const double *restrict in2, double *restrict out0,
-                                      double *restrict out1)
+/* A = df/dx (row-major 4 x 4) and B = df/du (row-major 4 x 2), CasADi AD (115 instructions) */
+static void bg_plant_jacobians_kernel(
+    const double *restrict in0,
+    const double *restrict in1,
+    const double *restrict in2,
+    double *restrict out0,
+    double *restrict out1)
 {
     double w0, w1, w2, w3, w4, w5, w6, w7, w8, w9, w10, w11, w12, w13, w14, w15, w16, w17, w18, w19, w20;
-    (void) in0; (void) in1; (void) in2;
     w0 = 0.0;
     out0[0] = w0;
     w1 = 1.0;
@@ -190,13 +194,15 @@ static void bg_plant_jacobians_kernel(const double *restrict in0, const double *
     out1[7] = w7;
 }
 
-/* one RK4 step of length dt (u held): x(t + dt) from x(t) */
-static void bg_plant_rk4_kernel(const double *restrict in0, const double *restrict in1,
-                                const double *restrict in2, const double *restrict in3,
-                                double *restrict out0)
+/* one RK4 step of length dt (u held): x(t + dt) from x(t) (176 instructions) */
+static void bg_plant_rk4_kernel(
+    const double *restrict in0,
+    const double *restrict in1,
+    const double *restrict in2,
+    const double *restrict in3,
+    double *restrict out0)
 {
     double w0, w1, w2, w3, w4, w5, w6, w7, w8, w9, w10, w11, w12, w13, w14, w15, w16, w17, w18, w19, w20, w21, w22, w23, w24, w25, w26, w27, w28, w29;
-    (void) in0; (void) in1; (void) in2; (void) in3;
     w0 = in0[0];
     w1 = in3[0];
     w2 = 6.0;

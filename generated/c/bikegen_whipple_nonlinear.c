@@ -8,11 +8,12 @@
 /* ---- kernels printed from CasADi SX by derive/printer.py ---------------------------------- */
 
 /* A(q): 5 x 8 velocity-constraint matrix, row-major (rear contact A.x, A.y; front contact A.x, A.y, A.z) (320 instructions) */
-static void bg_wnl_constraint_kernel(const double *restrict in0, const double *restrict in1, double *restrict out0)
+static void bg_wnl_constraint_kernel(
+    const double *restrict in0,
+    const double *restrict in1,
+    double *restrict out0)
 {
     double w0, w1, w2, w3, w4, w5, w6, w7, w8, w9, w10, w11, w12, w13, w14, w15, w16, w17, w18, w19, w20, w21, w22, w23, w24, w25, w26, w27, w28, w29, w30, w31, w32, w33, w34, w35, w36, w37, w38, w39, w40, w41, w42, w43, w44, w45;
-    (void) in0;
-    (void) in1;
     w0 = in0[2];
     w1 = cos(w0);
     out0[0] = w1;
@@ -336,13 +337,16 @@ static void bg_wnl_constraint_kernel(const double *restrict in0, const double *r
 }
 
 /* M(q) (8 x 8 row-major), F(q, u, T) (8) of M u' = F, and (dA/dt) u (5) (3690 instructions) */
-static void bg_wnl_eom_kernel(const double *restrict in0, const double *restrict in1, const double *restrict in2, const double *restrict in3, double *restrict out0, double *restrict out1, double *restrict out2)
+static void bg_wnl_eom_kernel(
+    const double *restrict in0,
+    const double *restrict in1,
+    const double *restrict in2,
+    const double *restrict in3,
+    double *restrict out0,
+    double *restrict out1,
+    double *restrict out2)
 {
     double w0, w1, w2, w3, w4, w5, w6, w7, w8, w9, w10, w11, w12, w13, w14, w15, w16, w17, w18, w19, w20, w21, w22, w23, w24, w25, w26, w27, w28, w29, w30, w31, w32, w33, w34, w35, w36, w37, w38, w39, w40, w41, w42, w43, w44, w45, w46, w47, w48, w49, w50, w51, w52, w53, w54, w55, w56, w57, w58, w59, w60, w61, w62, w63, w64, w65, w66, w67, w68, w69, w70, w71, w72, w73, w74, w75, w76, w77, w78, w79, w80, w81, w82, w83, w84, w85, w86, w87, w88, w89, w90, w91, w92, w93, w94, w95, w96, w97, w98, w99, w100, w101, w102, w103, w104, w105, w106, w107, w108, w109, w110, w111, w112, w113, w114, w115, w116, w117, w118, w119, w120, w121, w122, w123, w124, w125, w126, w127, w128, w129, w130, w131, w132, w133, w134, w135, w136, w137, w138, w139, w140, w141, w142, w143, w144, w145, w146, w147, w148, w149, w150, w151, w152, w153, w154, w155, w156, w157, w158, w159, w160, w161, w162, w163, w164, w165, w166, w167, w168, w169, w170, w171, w172, w173, w174, w175, w176, w177, w178, w179, w180, w181, w182, w183, w184, w185, w186, w187, w188, w189, w190, w191, w192, w193, w194, w195, w196, w197, w198, w199, w200, w201, w202, w203, w204, w205, w206, w207, w208, w209, w210, w211, w212, w213, w214, w215, w216, w217, w218, w219, w220, w221, w222, w223, w224, w225, w226, w227, w228, w229, w230, w231, w232, w233, w234, w235, w236, w237, w238, w239, w240, w241, w242, w243, w244, w245, w246, w247, w248, w249, w250;
-    (void) in0;
-    (void) in1;
-    (void) in2;
-    (void) in3;
     w0 = in2[10];
     w1 = in2[23];
     w2 = (w0 + w1);
@@ -4036,11 +4040,12 @@ static void bg_wnl_eom_kernel(const double *restrict in0, const double *restrict
 }
 
 /* h(q) (front contact height along A.z, m) and dh/dq5 (m/rad) (100 instructions) */
-static void bg_wnl_holonomic_kernel(const double *restrict in0, const double *restrict in1, double *restrict out0)
+static void bg_wnl_holonomic_kernel(
+    const double *restrict in0,
+    const double *restrict in1,
+    double *restrict out0)
 {
     double w0, w1, w2, w3, w4, w5, w6, w7, w8, w9, w10, w11, w12, w13, w14, w15, w16, w17, w18, w19, w20, w21, w22, w23;
-    (void) in0;
-    (void) in1;
     w0 = in1[22];
     w1 = in0[3];
     w2 = sin(w1);
@@ -4144,12 +4149,13 @@ static void bg_wnl_holonomic_kernel(const double *restrict in0, const double *re
 }
 
 /* kinetic and potential energy (J) (783 instructions) */
-static void bg_wnl_energy_kernel(const double *restrict in0, const double *restrict in1, const double *restrict in2, double *restrict out0)
+static void bg_wnl_energy_kernel(
+    const double *restrict in0,
+    const double *restrict in1,
+    const double *restrict in2,
+    double *restrict out0)
 {
     double w0, w1, w2, w3, w4, w5, w6, w7, w8, w9, w10, w11, w12, w13, w14, w15, w16, w17, w18, w19, w20, w21, w22, w23, w24, w25, w26, w27, w28, w29, w30, w31, w32, w33, w34, w35, w36, w37, w38, w39, w40, w41, w42, w43, w44, w45, w46, w47, w48, w49, w50, w51, w52, w53, w54, w55, w56, w57, w58, w59, w60, w61, w62, w63, w64, w65, w66, w67, w68, w69, w70, w71, w72, w73, w74, w75, w76, w77, w78, w79, w80, w81, w82, w83, w84, w85, w86, w87, w88, w89, w90, w91, w92;
-    (void) in0;
-    (void) in1;
-    (void) in2;
     w0 = 0.5;
     w1 = in2[10];
     w2 = (w0 * w1);
