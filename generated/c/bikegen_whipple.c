@@ -2056,17 +2056,23 @@ int bg_whipple_charpoly(int64_t npts, int64_t ndesigns, const double *coef,
     return BG_OK;
 }
 
-/* Roots at one point, written as 4 interleaved (re, im) pairs. */
-static int bg_roots(const double *c, double v, double *out)
+/* Four roots written as interleaved (re, im) pairs: the layout of C99 double complex. */
+static void bg_write_roots(const double re[4], const double im[4], double *out)
 {
-    double a[5], re[4], im[4];
     int k;
-    bg_polynomial(c, v, a);
-    if (bg_quartic_roots(a, re, im) != 0) return BG_ERR_DOMAIN;
     for (k = 0; k < 4; ++k) {
         out[2 * k] = re[k];
         out[2 * k + 1] = im[k];
     }
+}
+
+/* Roots at one point. */
+static int bg_roots(const double *c, double v, double *out)
+{
+    double a[5], re[4], im[4];
+    bg_polynomial(c, v, a);
+    if (bg_quartic_roots(a, re, im) != 0) return BG_ERR_DOMAIN;
+    bg_write_roots(re, im, out);
     return BG_OK;
 }
 
@@ -2238,7 +2244,7 @@ static int bg_newton_factors(double x[4], const double c[4])
 static int bg_roots_warm(const double *c, double v, double fx[4], int *have, double *out)
 {
     double a[5], re[4], im[4], cm[4], x[4];
-    int k, warm = 0;
+    int warm = 0;
     bg_polynomial(c, v, a);
     if (*have && a[1] != 0.0 && a[3] != 0.0 && a[4] != 0.0) {
         double inv = 1.0 / a[0];
@@ -2260,10 +2266,7 @@ static int bg_roots_warm(const double *c, double v, double fx[4], int *have, dou
         bg_factors(re, im, fx);
         *have = 1;
     }
-    for (k = 0; k < 4; ++k) {
-        out[2 * k] = re[k];
-        out[2 * k + 1] = im[k];
-    }
+    bg_write_roots(re, im, out);
     return BG_OK;
 }
 
