@@ -14,6 +14,8 @@ import warnings
 
 import numpy as np
 
+#: Messages of the error codes shared by the linear kernels (generated/c/bikegen_whipple.h);
+#: other generated modules pass their own table to :class:`Kernels`.
 ERRORS = {
     1: "a required pointer is NULL",
     2: "a count is negative",
@@ -30,18 +32,6 @@ _d = ctypes.POINTER(ctypes.c_double)
 _i64 = ctypes.c_int64
 _pi64 = ctypes.POINTER(ctypes.c_int64)
 _u8 = ctypes.POINTER(ctypes.c_ubyte)
-
-SIGNATURES = {
-    "bg_whipple_canonical": [_i64, _d, _d],
-    "bg_whipple_coefficients": [_i64, _d, _d],
-    "bg_whipple_charpoly": [_i64, _i64, _d, _pi64, _d, _d],
-    "bg_whipple_eigenvalues": [_i64, _i64, _d, _pi64, _d, _d],
-    "bg_whipple_is_stable": [_i64, _i64, _d, _pi64, _d, _u8],
-    "bg_whipple_charpoly_grid": [_i64, _d, _i64, _d, _i64, _i64, _d],
-    "bg_whipple_eigenvalues_grid": [_i64, _d, _i64, _d, _i64, _i64, _d],
-    "bg_whipple_is_stable_grid": [_i64, _d, _i64, _d, _i64, _i64, _u8],
-    "bg_whipple_boundaries": [_i64, _d, _d, _d],
-}
 
 
 def library_path():
@@ -68,11 +58,8 @@ def load():
         _WHY = "compiled kernels not found (was bikegen installed without a C compiler?)"
     else:
         try:
-            lib = ctypes.CDLL(str(path))
-            for name, argtypes in SIGNATURES.items():
-                _declare(lib, name, argtypes)
-            _LIB = lib
-        except (OSError, AttributeError) as exc:
+            _LIB = ctypes.CDLL(str(path))
+        except OSError as exc:
             _WHY = f"compiled kernels at {path} could not be loaded: {exc}"
     if _LIB is None:
         warnings.warn(f"bikegen: {_WHY}; using the numpy kernels", RuntimeWarning, stacklevel=3)
@@ -87,12 +74,71 @@ def _declare(lib, name, argtypes, restype=ctypes.c_int):
 
 
 def function(name, argtypes, restype=ctypes.c_int):
-    """A C entry point of the library with its signature set (None without the library).
-    Generated modules other than whipple declare their functions through this."""
+    """A C entry point of the library with its signature set; None without the library or
+    when the library (built from an older generated/) lacks it."""
     lib = load()
     if lib is None:
         return None
-    return _declare(lib, name, argtypes, restype)
+    try:
+        return _declare(lib, name, argtypes, restype)
+    except AttributeError:
+        return None
+
+
+class Kernels:
+    """The C entry points ``<prefix>_<name>`` of one generated module: their signatures
+    (declared once, on first use), the backend choice, and the translation of the module's
+    error codes into exceptions. Shared by the linear, nonlinear, plant and sensitivity
+    modules.
+
+    ``errors`` maps codes to messages; codes in ``input_codes`` (all codes when None) mean bad
+    input and raise ValueError, the others raise ``failure`` (a kernel that failed on valid
+    input). ``probe`` names the entry point whose presence means the library has this module.
+    """
+
+    def __init__(self, prefix, signatures, errors=None, input_codes=None, failure=ValueError,
+                 probe=None):
+        self.prefix = prefix
+        self.signatures = dict(signatures)
+        self.errors = dict(ERRORS if errors is None else errors)
+        self.input_codes = None if input_codes is None else frozenset(input_codes)
+        self.failure = failure
+        self.probe = probe or next(iter(self.signatures))
+        self._fns, self._lib = {}, None
+
+    def function(self, name):
+        """The entry point ``name`` (None when the C kernels are not available)."""
+        lib = load()
+        if lib is not self._lib:            # first use, or the library was (re)loaded
+            self._fns, self._lib = {}, lib
+        try:
+            return self._fns[name]
+        except KeyError:
+            fn = self._fns[name] = function(f"{self.prefix}_{name}", self.signatures[name])
+            return fn
+
+    def available(self):
+        return self.function(self.probe) is not None
+
+    def backend(self, backend=None):
+        """'c' or 'numpy': the requested backend, or the best available one."""
+        if backend is None:
+            return "c" if self.available() else "numpy"
+        if backend not in ("c", "numpy"):
+            raise ValueError(f"backend must be 'c' or 'numpy', got {backend!r}")
+        if backend == "c" and not self.available():
+            why = why_not() or f"the library lacks the {self.prefix} kernels (rebuild it)"
+            raise RuntimeError(f"the C backend is not available: {why}")
+        return backend
+
+    def check(self, rc, name):
+        """Raise for a non-zero return code of entry point ``name``."""
+        if rc == 0:
+            return
+        msg = f"{name}: {self.errors.get(rc, f'error code {rc}')}"
+        if self.input_codes is None or rc in self.input_codes:
+            raise ValueError(msg)
+        raise self.failure(msg)
 
 
 def why_not():
@@ -104,9 +150,3 @@ def why_not():
 def ptr(arr, kind=_d):
     """ctypes pointer to a contiguous numpy array."""
     return arr.ctypes.data_as(kind)
-
-
-def check(rc, name):
-    """Turn a C error code into an exception."""
-    if rc != 0:
-        raise ValueError(f"{name}: {ERRORS.get(rc, f'error code {rc}')}")

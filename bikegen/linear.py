@@ -18,12 +18,27 @@ from . import params as _params
 COEFFICIENTS = ("a0", "b1", "c0", "c2", "d1", "d3", "e0", "e2", "r0", "r2", "r4")
 _I = {name: k for k, name in enumerate(COEFFICIENTS)}
 
+_d, _i64, _pi64, _u8 = _clib._d, _clib._i64, _clib._pi64, _clib._u8
+#: C entry points of a linear model (generated/c/bikegen_whipple.h), without the prefix.
+SIGNATURES = {
+    "canonical": [_i64, _d, _d],
+    "coefficients": [_i64, _d, _d],
+    "charpoly": [_i64, _i64, _d, _pi64, _d, _d],
+    "eigenvalues": [_i64, _i64, _d, _pi64, _d, _d],
+    "is_stable": [_i64, _i64, _d, _pi64, _d, _u8],
+    "charpoly_grid": [_i64, _d, _i64, _d, _i64, _i64, _d],
+    "eigenvalues_grid": [_i64, _d, _i64, _d, _i64, _i64, _d],
+    "is_stable_grid": [_i64, _d, _i64, _d, _i64, _i64, _u8],
+    "boundaries": [_i64, _d, _d, _d],
+}
+
 
 class LinearModel:
     """Kernels of one linear bicycle model. See ``generated/whipple.py`` for the public API."""
 
     def __init__(self, prefix, names, numpy_canonical, numpy_coefficients, checks, warm_run):
         self.prefix = prefix
+        self.kernels = _clib.Kernels(prefix, SIGNATURES, probe="coefficients")
         self.warm_run = int(warm_run)    # the C grid kernel's cold-restart period, in speeds
         self.names = tuple(names)
         self._np_canonical = numpy_canonical
@@ -33,16 +48,10 @@ class LinearModel:
     # -- backends --------------------------------------------------------------------------
     def backend(self, backend=None):
         """'c' or 'numpy': the requested backend, or the best available one."""
-        if backend is None:
-            return "c" if _clib.load() is not None else "numpy"
-        if backend not in ("c", "numpy"):
-            raise ValueError(f"backend must be 'c' or 'numpy', got {backend!r}")
-        if backend == "c" and _clib.load() is None:
-            raise RuntimeError(f"the C backend is not available: {_clib.why_not()}")
-        return backend
+        return self.kernels.backend(backend)
 
     def _c(self, name):
-        return getattr(_clib.load(), f"{self.prefix}_{name}")
+        return self.kernels.function(name)
 
     # -- per design ------------------------------------------------------------------------
     def validate(self, p):
@@ -56,7 +65,7 @@ class LinearModel:
         n = P.table.shape[0]
         if backend == "c":
             out = np.empty((n, width))
-            _clib.check(self._c(name)(n, _clib.ptr(P.table), _clib.ptr(out)), name)
+            self.kernels.check(self._c(name)(n, _clib.ptr(P.table), _clib.ptr(out)), name)
             return out
         cols = numpy_kernel(*self._numpy_columns(P))
         return np.stack([np.broadcast_to(c, (n,)) for c in cols], axis=-1)
@@ -121,8 +130,9 @@ class LinearModel:
             out = np.empty(4 if kind == "eigenvalues" else 5,
                            dtype=np.complex128 if kind == "eigenvalues" else np.float64)
             pointer = _clib._d
-        _clib.check(self._c(kind + "_grid")(1, _clib.ptr(coef), 1, _clib.ptr(speed), 0, 1,
-                                            _clib.ptr(out, pointer)), kind)
+        rc = self._c(kind + "_grid")(1, _clib.ptr(coef), 1, _clib.ptr(speed), 0, 1,
+                                     _clib.ptr(out, pointer))
+        self.kernels.check(rc, kind)
         return out.view(bool).reshape(()) if kind == "is_stable" else out
 
     def _per_point(self, kind, p, v, backend, out=None):
@@ -166,7 +176,7 @@ class LinearModel:
                     rc = self._c(kind)(stop - start, nd, _clib.ptr(coef),
                                        _clib.ptr(design, _clib._pi64), _clib.ptr(speed),
                                        _clib.ptr(dst, pointer))
-                _clib.check(rc, kind)
+                self.kernels.check(rc, kind)
         else:
             def work(start, stop):
                 design, speed = self._points(P, v, shape, grid, start, stop, vflat)
@@ -225,8 +235,8 @@ class LinearModel:
         if backend == "c":
             weave = np.empty((n, 2))
             capsize = np.empty(n)
-            _clib.check(self._c("boundaries")(n, _clib.ptr(coef), _clib.ptr(weave),
-                                              _clib.ptr(capsize)), "boundaries")
+            rc = self._c("boundaries")(n, _clib.ptr(coef), _clib.ptr(weave), _clib.ptr(capsize))
+            self.kernels.check(rc, "boundaries")
         else:
             weave, capsize = boundary_speeds(coef)
         result = {"weave": weave.reshape(P.shape + (2,)),

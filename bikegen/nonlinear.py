@@ -155,38 +155,12 @@ class NonlinearModel:
         self.prefix = prefix
         self._validate = validate
         self._np = dict(numpy_kernels)
-        self._cfns = {}
-
-    # -- backends --------------------------------------------------------------------------
-    def _c_available(self):
-        lib = _clib.load()
-        return lib is not None and hasattr(lib, f"{self.prefix}_state_derivatives")
-
-    def backend(self, backend=None):
-        if backend is None:
-            return "c" if self._c_available() else "numpy"
-        if backend not in ("c", "numpy"):
-            raise ValueError(f"backend must be 'c' or 'numpy', got {backend!r}")
-        if backend == "c" and not self._c_available():
-            why = _clib.why_not() or "the library lacks the nonlinear kernels (rebuild it)"
-            raise RuntimeError(f"the C backend is not available: {why}")
-        return backend
-
-    def _c(self, name):
-        fn = self._cfns.get(name)
-        if fn is None:
-            fn = _clib.function(f"{self.prefix}_{name}", SIGNATURES[name])
-            self._cfns[name] = fn
-        return fn
-
-    @staticmethod
-    def _check(rc, name):
-        if rc == 0:
-            return
-        msg = f"{name}: {ERRORS.get(rc, f'error code {rc}')}"
-        if rc in (1, 2, 3, 8):
-            raise ValueError(msg)
-        raise KernelError(msg)
+        # codes 1, 2, 3, 8 are bad input (ValueError); the others a kernel failing on valid input
+        self.kernels = _clib.Kernels(prefix, SIGNATURES, ERRORS, input_codes=(1, 2, 3, 8),
+                                     failure=KernelError, probe="state_derivatives")
+        self.backend = self.kernels.backend
+        self._c = self.kernels.function
+        self._check = self.kernels.check
 
     # -- per-point kernels on (n, k) rows ---------------------------------------------------
     def _p_rows(self, P, shape):

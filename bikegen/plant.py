@@ -64,29 +64,10 @@ class PlantModel:
         self.prefix = prefix
         self.names = tuple(names)
         self._np = {"f": numpy_f, "jacobians": numpy_jacobians, "rk4_step": numpy_rk4}
-        self._c_fns = {}
-
-    # -- backends --------------------------------------------------------------------------
-    def backend(self, backend=None):
-        if backend is None:
-            return "c" if self._c("f") is not None else "numpy"
-        if backend not in ("c", "numpy"):
-            raise ValueError(f"backend must be 'c' or 'numpy', got {backend!r}")
-        if backend == "c" and self._c("f") is None:
-            raise RuntimeError(f"the C backend is not available: "
-                               f"{_clib.why_not() or 'the library has no plant kernels'}")
-        return backend
-
-    def _c(self, name):
-        if name not in self._c_fns:
-            fn = None
-            if _clib.load() is not None:
-                try:
-                    fn = _clib.function(f"{self.prefix}_{name}", SIGNATURES[name])
-                except AttributeError:      # a library built before the plant kernels existed
-                    fn = None
-            self._c_fns[name] = fn
-        return self._c_fns[name]
+        self.kernels = _clib.Kernels(prefix, SIGNATURES, ERRORS, probe="f")
+        self.backend = self.kernels.backend
+        self._c = self.kernels.function
+        self._check = self.kernels.check
 
     # -- validation and broadcasting -------------------------------------------------------
     def validate(self, p):
@@ -112,11 +93,6 @@ class PlantModel:
                 shape + (len(self.names),)).reshape(n, len(self.names)))
         _check_steer(X)
         return X, U, table, shape
-
-    @staticmethod
-    def _check(rc, name):
-        if rc != 0:
-            raise ValueError(f"{name}: {ERRORS.get(rc, f'error code {rc}')}")
 
     @staticmethod
     def _stack(cols, n):

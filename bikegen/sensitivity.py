@@ -39,7 +39,8 @@ _SIGNATURES = {
     "eigenvalues": [_clib._i64, _clib._i64, _clib._d, _clib._d, _clib._pi64, _clib._d,
                     _clib._d, _clib._d],
 }
-_C = {}
+KERNELS = _clib.Kernels("bg_whipple_sensitivity", _SIGNATURES, probe="jacobian")
+_c = KERNELS.function
 
 
 def _whipple():
@@ -47,18 +48,8 @@ def _whipple():
     return whipple
 
 
-def _c(name):
-    fn = _C.get(name)
-    if fn is None:
-        fn = _clib.function(f"bg_whipple_sensitivity_{name}", _SIGNATURES[name])
-        if fn is None:
-            raise RuntimeError(f"the C backend is not available: {_clib.why_not()}")
-        _C[name] = fn
-    return fn
-
-
 def _backend(backend):
-    return _whipple()._MODEL.backend(backend)
+    return KERNELS.backend(backend)
 
 
 # -- the coefficient Jacobian ------------------------------------------------------------------
@@ -72,8 +63,8 @@ def jacobian_table(P, backend):
     nc = len(COEFFICIENTS)
     if backend == "c":
         out = np.empty((n, nc * k))
-        _clib.check(_c("jacobian")(n, _clib.ptr(P.table), _clib.ptr(out)),
-                    "sensitivity jacobian")
+        KERNELS.check(_c("jacobian")(n, _clib.ptr(P.table), _clib.ptr(out)),
+                      "sensitivity jacobian")
     else:
         from generated import whipple_sensitivity as gen
         cols = gen._coefficient_jacobian_numpy(*[P.table[:, j] for j in range(k)])
@@ -150,9 +141,9 @@ def sensitivities(p, backend=None):
     if backend == "c":
         dweave = np.empty((n, 2, k))
         dcap = np.empty((n, k))
-        _clib.check(_c("boundaries")(n, _clib.ptr(coef), _clib.ptr(jac), _clib.ptr(weave),
-                                     _clib.ptr(capsize), _clib.ptr(dweave), _clib.ptr(dcap)),
-                    "sensitivity boundaries")
+        KERNELS.check(_c("boundaries")(n, _clib.ptr(coef), _clib.ptr(jac), _clib.ptr(weave),
+                                       _clib.ptr(capsize), _clib.ptr(dweave), _clib.ptr(dcap)),
+                      "sensitivity boundaries")
     else:
         dweave, dcap = boundary_gradients(coef, jac, weave, capsize)
     dcap = dcap[:, None, :]
@@ -221,10 +212,10 @@ def eigenvalue_sensitivities(p, v, backend=None):
         if backend == "c":
             e = np.ascontiguousarray(eig[start:stop]).view(np.float64)
             dst = out[start:stop].view(np.float64)
-            _clib.check(_c("eigenvalues")(stop - start, nd, _clib.ptr(coef), _clib.ptr(jac),
-                                          _clib.ptr(design, _clib._pi64), _clib.ptr(speed),
-                                          _clib.ptr(e), _clib.ptr(dst)),
-                        "sensitivity eigenvalues")
+            KERNELS.check(_c("eigenvalues")(stop - start, nd, _clib.ptr(coef), _clib.ptr(jac),
+                                            _clib.ptr(design, _clib._pi64), _clib.ptr(speed),
+                                            _clib.ptr(e), _clib.ptr(dst)),
+                          "sensitivity eigenvalues")
         else:
             out[start:stop] = _eigen_gradients_numpy(coef[design], jac[design], speed,
                                                      eig[start:stop])

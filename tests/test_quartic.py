@@ -13,6 +13,7 @@ import pytest
 mpmath = pytest.importorskip("mpmath")
 
 from bikegen import _clib  # noqa: E402
+from generated import whipple  # noqa: E402
 
 
 def c_roots(a):
@@ -23,10 +24,9 @@ def c_roots(a):
     design = np.arange(n, dtype=np.int64)
     v = np.ones(n)
     out = np.empty((n, 4), dtype=complex)
-    lib = _clib.load()
-    rc = lib.bg_whipple_eigenvalues(n, n, _clib.ptr(coef), _clib.ptr(design, _clib._pi64),
-                                    _clib.ptr(v), out.view(np.float64).ctypes.data_as(
-                                        ctypes.POINTER(ctypes.c_double)))
+    eigenvalues = whipple._MODEL.kernels.function("eigenvalues")
+    rc = eigenvalues(n, n, _clib.ptr(coef), _clib.ptr(design, _clib._pi64), _clib.ptr(v),
+                     out.view(np.float64).ctypes.data_as(ctypes.POINTER(ctypes.c_double)))
     assert rc == 0
     return out
 

@@ -85,23 +85,23 @@ def test_warm_started_sweep_is_accurate_and_thread_independent(monkeypatch):
 
 def test_c_entry_points_return_error_codes():
     """Direct C calls with bad arguments return codes (no crash) and the next call works."""
-    lib = _clib.load()
-    assert lib is not None
+    kernels = whipple._MODEL.kernels
+    assert kernels.available()
     p = whipple.parameters(whipple.benchmark_parameters()).table
     out = np.empty(16)
     null = ctypes.POINTER(ctypes.c_double)()
-    assert lib.bg_whipple_canonical(1, null, _clib.ptr(out)) == 1
-    assert lib.bg_whipple_canonical(-3, _clib.ptr(p), _clib.ptr(out)) == 2
+    assert kernels.function("canonical")(1, null, _clib.ptr(out)) == 1
+    assert kernels.function("canonical")(-3, _clib.ptr(p), _clib.ptr(out)) == 2
     bad = p.copy()
     bad[0, 5] = np.nan
-    assert lib.bg_whipple_canonical(1, _clib.ptr(bad), _clib.ptr(out)) == 3
+    assert kernels.function("canonical")(1, _clib.ptr(bad), _clib.ptr(out)) == 3
     coef = np.empty(11)
     massless = p.copy()                     # no mass, no inertia: M = 0, det M = 0
     for k, name in enumerate(whipple.PARAMETERS):
         if name.startswith(("m", "I")):
             massless[0, k] = 0.0
-    assert lib.bg_whipple_coefficients(1, _clib.ptr(massless), _clib.ptr(coef)) == 4
-    assert lib.bg_whipple_canonical(1, _clib.ptr(p), _clib.ptr(out)) == 0
+    assert kernels.function("coefficients")(1, _clib.ptr(massless), _clib.ptr(coef)) == 4
+    assert kernels.function("canonical")(1, _clib.ptr(p), _clib.ptr(out)) == 0
     M, *_ = whipple.canonical(whipple.benchmark_parameters())
     assert out[0] == M[0, 0]
 
@@ -122,3 +122,30 @@ def test_out_buffers_are_filled_and_checked():
         whipple.eigenvalues(p, v, out=np.empty((20, 30, 4)))
     with pytest.raises(ValueError, match="out: expected"):
         whipple.charpoly(p, v, out=np.empty((30, 20, 5)))
+
+
+def test_kernel_dispatch_maps_error_codes_and_backends():
+    """bikegen._clib.Kernels, shared by every generated module: bad-input codes raise
+    ValueError naming the entry point, other codes the module's failure class, unknown codes
+    say so; a missing entry point is None and the backend falls back to numpy."""
+    from generated import whipple_nonlinear
+    from bikegen.nonlinear import KernelError
+    k = whipple_nonlinear._MODEL.kernels
+    k.check(0, "state_derivatives")
+    with pytest.raises(ValueError, match=r"^state_derivatives: an input is NaN or infinite$"):
+        k.check(3, "state_derivatives")
+    with pytest.raises(KernelError, match="Newton's method on the pitch did not converge"):
+        k.check(7, "pitch")
+    with pytest.raises(KernelError, match="error code 99"):
+        k.check(99, "pitch")
+    with pytest.raises(ValueError, match="backend must be 'c' or 'numpy', got 'fortran'"):
+        k.backend("fortran")
+    lin = whipple._MODEL.kernels
+    with pytest.raises(ValueError, match="coefficients: input outside the model's domain"):
+        lin.check(4, "coefficients")
+    missing = _clib.Kernels("bg_no_such_module", {"f": [_clib._i64]})
+    assert missing.function("f") is None and not missing.available()
+    assert missing.backend() == "numpy"
+    with pytest.raises(RuntimeError, match="C backend is not available: the library lacks the "
+                                           "bg_no_such_module kernels"):
+        missing.backend("c")
