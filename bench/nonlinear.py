@@ -399,9 +399,16 @@ def _run(table, quick, wnl, timeit):
                            timeit(pydy_loop, repeat=3), n)
         t_single = table.add(g1, "pydy rhs (cython), single call", "per call",
                              timeit(lambda: rhs(x0, 0.0, r0, pv), repeat=5, number=2000), 1)
-    table.add(g1, f"whipple_nonlinear.state_derivatives, batched ({backend})", "per state",
-              timeit(lambda: wnl.state_derivatives(P, q, ui), repeat=5), n, ref=_ref(t_loop),
-              goal=("ratio", 5) if t_loop else None)
+    t_batch = table.add(g1, f"whipple_nonlinear.state_derivatives, batched ({backend})",
+                        "per state", timeit(lambda: wnl.state_derivatives(P, q, ui), repeat=5),
+                        n, ref=_ref(t_loop), goal=("ratio", 5) if t_loop else None)
+    ncpu = os.cpu_count() or 1
+    if backend == "c" and ncpu > 1:
+        os.environ["BIKEGEN_NUM_THREADS"] = str(ncpu)
+        table.add(g1, f"state_derivatives, batched, BIKEGEN_NUM_THREADS={ncpu} (ratio: vs 1 "
+                  "thread)", "per state", timeit(lambda: wnl.state_derivatives(P, q, ui),
+                                                 repeat=5), n, ref=t_batch)
+        os.environ["BIKEGEN_NUM_THREADS"] = "1"
     table.add(g1, f"state_derivatives, single call, parameters(p) ({backend})", "per call",
               timeit(lambda: wnl.state_derivatives(P, Q0, U0), repeat=5, number=2000), 1,
               ref=_ref(t_single), goal=("time", 20e-6))

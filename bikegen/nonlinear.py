@@ -28,13 +28,18 @@ import typing
 
 import numpy as np
 
-from . import _clib
+from . import _clib, _parallel
 from . import params as _params
 
 IND = (3, 5, 6)
 DEP = (0, 1, 2, 4, 7)
 METHODS = {"rk45": 0, "rk4": 1}
 _EPS = np.finfo(float).eps
+
+#: Points per chunk of a threaded batch (about 1 us each: a chunk is 2-16 ms of work, far
+#: more than waking a thread costs).
+BATCH_MIN_CHUNK = 1 << 11
+BATCH_CHUNK = 1 << 14
 
 ERRORS = {
     1: "a required pointer is NULL",
@@ -173,12 +178,38 @@ class NonlinearModel:
         return tuple(np.stack([np.broadcast_to(np.asarray(c, dtype=np.float64), (n,))
                                for c in out], axis=-1) for out in outs)
 
+    def _batch(self, name, rows, pt, tt, widths):
+        """C kernel ``name`` at the n points of ``rows`` (per-point inputs, (n, k) or (n,), in
+        the kernel's order) with parameter rows ``pt`` (1 or n) and torque rows ``tt`` (None for
+        kernels without torques, else 0, 1 or n rows), all C-contiguous float64; returns new
+        outputs of shape (n, w) for each w in ``widths`` ((n,) for None). Large batches run in
+        chunks on the thread pool (the kernels keep no state and ctypes releases the GIL)."""
+        n = rows[0].shape[0]
+        outs = [np.empty(n if w is None else (n, w)) for w in widths]
+        fn = self._c(name)
+        if n < 2 * BATCH_MIN_CHUNK:                     # one call, no slicing
+            extra = () if tt is None else (tt.shape[0], _p(tt))
+            self._check(fn(n, *(_p(r) for r in rows), pt.shape[0], _p(pt), *extra,
+                           *(_p(o) for o in outs)), name)
+            return outs
+
+        def work(start, stop):
+            args = [stop - start, *(_p(r[start:stop]) for r in rows)]
+            p = pt if pt.shape[0] == 1 else pt[start:stop]
+            args += [p.shape[0], _p(p)]
+            if tt is not None:
+                t = tt if tt.shape[0] <= 1 else tt[start:stop]
+                args += [t.shape[0], _p(t)]
+            args += [_p(o[start:stop]) for o in outs]
+            self._check(fn(*args), name)
+
+        _parallel.run(n, work, max_chunk=BATCH_CHUNK, min_chunk=BATCH_MIN_CHUNK)
+        return outs
+
     def _constraint(self, q, pt, backend):
         n = q.shape[0]
         if backend == "c":
-            A = np.empty((n, 40))
-            self._check(self._c("constraint")(n, _p(q), pt.shape[0], _p(pt),
-                                              _p(A)), "constraint")
+            (A,) = self._batch("constraint", [q], pt, None, [40])
             return A
         (A,) = self._numpy("constraint", n, q, pt)
         return A
@@ -186,19 +217,14 @@ class NonlinearModel:
     def _eom(self, q, u, pt, tt, backend):
         n = q.shape[0]
         if backend == "c":
-            M, F, Adu = np.empty((n, 64)), np.empty((n, 8)), np.empty((n, 5))
-            self._check(self._c("eom")(n, _p(q), _p(u), pt.shape[0], _p(pt),
-                                       tt.shape[0], _p(tt), _p(M), _p(F),
-                                       _p(Adu)), "eom")
+            M, F, Adu = self._batch("eom", [q, u], pt, tt, [64, 8, 5])
             return M, F, Adu
         return self._numpy("eom", n, q, u, pt, tt if tt.shape[0] else np.zeros((1, 3)))
 
     def _holonomic(self, q, pt, backend):
         n = q.shape[0]
         if backend == "c":
-            out = np.empty((n, 2))
-            self._check(self._c("holonomic")(n, _p(q), pt.shape[0], _p(pt),
-                                             _p(out)), "holonomic")
+            (out,) = self._batch("holonomic", [q], pt, None, [2])
             return out
         (out,) = self._numpy("holonomic", n, q, pt)
         return out
@@ -206,9 +232,7 @@ class NonlinearModel:
     def _energy(self, q, u, pt, backend):
         n = q.shape[0]
         if backend == "c":
-            out = np.empty((n, 2))
-            self._check(self._c("energy")(n, _p(q), _p(u), pt.shape[0],
-                                          _p(pt), _p(out)), "energy")
+            (out,) = self._batch("energy", [q, u], pt, None, [2])
             return out
         (out,) = self._numpy("energy", n, q, u, pt)
         return out
@@ -257,10 +281,7 @@ class NonlinearModel:
         """(u, udot), each (n, 8), at n points."""
         n = q.shape[0]
         if backend == "c":
-            u, udot = np.empty((n, 8)), np.empty((n, 8))
-            self._check(self._c("state_derivatives")(
-                n, _p(q), _p(u_ind), pt.shape[0], _p(pt), tt.shape[0],
-                _p(tt), _p(u), _p(udot)), "state_derivatives")
+            u, udot = self._batch("state_derivatives", [q, u_ind], pt, tt, [8, 8])
             return u, udot
         A, u = self._speeds_numpy(q, u_ind, pt)
         Ad, Ai = A[:, :, list(DEP)], A[:, :, list(IND)]
@@ -324,9 +345,7 @@ class NonlinearModel:
                                                steer=(steer, None))
         n = r["roll"].size
         if backend == "c":
-            out = np.empty(n)
-            self._check(self._c("pitch")(n, _p(r["roll"]), _p(r["steer"]),
-                                         pt.shape[0], _p(pt), _p(out)), "pitch")
+            (out,) = self._batch("pitch", [r["roll"], r["steer"]], pt, None, [None])
         else:
             q = np.zeros((n, 8))
             q[:, 3], q[:, 6] = r["roll"], r["steer"]
@@ -348,15 +367,7 @@ class NonlinearModel:
     def dependent_speeds(self, p, q, u_ind, backend=None):
         backend, P, pt, r, shape = self._setup(p, backend, q=(q, 8), u_ind=(u_ind, 3))
         qq, ui = r["q"], r["u_ind"]
-        n = qq.shape[0]
-        if backend == "c":
-            u = np.empty((n, 8))
-            self._check(self._c("dependent_speeds")(n, _p(qq), _p(ui), pt.shape[0],
-                                                    _p(pt), _p(u)),
-                        "dependent_speeds")
-        else:
-            _, u = self._speeds_numpy(qq, ui, pt)
-        return u.reshape(shape + (8,))
+        return self._dependent(qq, ui, pt, backend).reshape(shape + (8,))
 
     def state_derivatives(self, p, q, u_ind, torques=None, backend=None):
         backend, P, pt, r, shape = self._setup(p, backend, q=(q, 8), u_ind=(u_ind, 3),
@@ -519,11 +530,9 @@ class NonlinearModel:
         return f
 
     def _dependent(self, q, ui, pt, backend):
+        """All eight speeds u (n, 8) from the independent ones ui (n, 3) at configurations q."""
         if backend == "c":
-            u = np.empty((q.shape[0], 8))
-            self._check(self._c("dependent_speeds")(q.shape[0], _p(q), _p(ui),
-                                                    pt.shape[0], _p(pt), _p(u)),
-                        "dependent_speeds")
+            (u,) = self._batch("dependent_speeds", [q, ui], pt, None, [8])
             return u
         return self._speeds_numpy(q, ui, pt)[1]
 

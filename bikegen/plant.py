@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-from . import _clib
+from . import _clib, _parallel
 from . import params as _params
 
 #: Messages of the BG_PLANT_* error codes (generated/c/bikegen_plant.h).
@@ -112,10 +112,16 @@ class PlantModel:
         n = X.shape[0]
         if backend == "c":
             outs = [np.empty((n, w)) for w in widths]
-            if n:
-                self._check(self._c(name)(n, _clib.ptr(X), _clib.ptr(U), T.shape[0],
-                                          _clib.ptr(T), *extra, *(_clib.ptr(o) for o in outs)),
-                            name)
+            fn = self._c(name)
+
+            def work(start, stop):
+                p = T if T.shape[0] == 1 else T[start:stop]
+                self._check(fn(stop - start, _clib.ptr(X[start:stop]), _clib.ptr(U[start:stop]),
+                               p.shape[0], _clib.ptr(p), *extra,
+                               *(_clib.ptr(o[start:stop]) for o in outs)), name)
+
+            # a few hundred ns per point: threads only for large batches
+            _parallel.run(n, work)
             return outs
         cols = self._np[name](X.T, U.T, T.T, *extra)
         outs = [self._stack(c, n) for c in (cols if len(widths) > 1 else [cols])]

@@ -496,3 +496,37 @@ def test_fast_single_state_rhs_equals_state_derivatives():
     with pytest.raises(Exception, match="state_derivatives"):
         f(bad, ui)
     np.testing.assert_array_equal(f(q, ui)[1], b[1])
+
+
+@pytest.mark.skipif(wnl.backend() != "c", reason="threaded batches are a C-backend feature")
+def test_threaded_batches_equal_one_thread(monkeypatch):
+    """Large batches of every batched kernel run in chunks on the thread pool; the results are
+    bit for bit those of one thread (per-point parameters and torques included), and an error
+    in any chunk is reported."""
+    rng = np.random.default_rng(11)
+    bikes = _bikes(4, seed=12)
+    n = 3 * nonlinear.BATCH_CHUNK + 123            # several chunks, a ragged last one
+    which = rng.integers(0, len(bikes), n)          # a bicycle per point
+    P = wnl.parameters({k: np.array([b[k] for b in bikes])[which] for k in bikes[0]})
+    roll, steer = rng.uniform(-0.4, 0.4, n), rng.uniform(-0.6, 0.6, n)
+    ui = rng.normal(size=(n, 3))
+    T = rng.normal(size=(n, 3))
+
+    def everything():
+        q = wnl.configuration(P, roll, steer)
+        u = wnl.dependent_speeds(P, q, ui)
+        out = [q, u, *wnl.state_derivatives(P, q, ui, T), *wnl.energy(P, q, u)]
+        eq = wnl.equations(P, q, u, T)
+        return out + [eq[k] for k in sorted(eq)] + list(wnl.holonomic(P, q))
+
+    monkeypatch.setenv("BIKEGEN_NUM_THREADS", "1")
+    one = everything()
+    monkeypatch.setenv("BIKEGEN_NUM_THREADS", "3")
+    many = everything()
+    assert len(one) == len(many) == 12
+    for a, b in zip(one, many):
+        assert a.shape[0] == n and np.array_equal(a, b)
+    bad = wnl.configuration(P, roll, steer)
+    bad[n - 5, 3] = np.nan                           # in the last chunk
+    with pytest.raises(ValueError, match="q"):
+        wnl.state_derivatives(P, bad, ui)

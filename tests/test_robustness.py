@@ -43,6 +43,28 @@ def test_threaded_large_batch_equals_single_thread(monkeypatch):
         whipple.eigenvalues(p, v)
 
 
+def test_threaded_plant_batches_equal_single_thread(monkeypatch):
+    """The controller plant's f, jacobians and rk4_step over a large batch (per-point
+    parameters): threads give the single-thread bits."""
+    from generated import plant
+    rng = np.random.default_rng(4)
+    n = 200_000
+    x = np.stack([rng.normal(0, 0.3, n), rng.normal(0, 1, n), rng.uniform(-1, 1, n),
+                  rng.uniform(0, 3, n)], axis=-1)
+    u = rng.normal(size=(n, 2))
+    p = {k: v * rng.uniform(0.9, 1.1, n) for k, v in plant.nominal_parameters().items()}
+
+    def everything():
+        return [plant.f(x, u, p), *plant.jacobians(x, u, p), plant.rk4_step(x, u, p, 0.01)]
+    monkeypatch.setenv("BIKEGEN_NUM_THREADS", "1")
+    one = everything()
+    monkeypatch.setenv("BIKEGEN_NUM_THREADS", "2")
+    many = everything()
+    for a, b in zip(one, many):
+        assert a.shape[0] == n
+        np.testing.assert_array_equal(a, b)
+
+
 def test_general_broadcast_path_equals_grid_path():
     """Elementwise (design i with speed i) and transposed layouts take the index path (roots
     solved from scratch); the grid path warm-starts along each row of speeds. Both agree to
