@@ -143,8 +143,7 @@ class Kernels:
 
 def why_not():
     """Why the compiled kernels are not in use (None when they are)."""
-    load()
-    return _WHY
+    return None if load() is not None else _WHY
 
 
 def ptr(arr, kind=_d):
