@@ -19,6 +19,7 @@ def _table():
     t.add("calls", "on the line", "per call", (20e-6,) * 3, 1, goal=("time", 20e-6))
     t.add("calls", "too slow", "per call", (30e-6, 30e-6, 30e-6), 1, goal=("time", 20e-6))
     t.add("calls", "own reference", "per call", (10e-6,) * 3, 1, ref=40e-6)
+    t.add("calls", "threads", "per call", (10e-6,) * 3, 1, goal=("best-ratio", 1.8, 1.79))
     return t
 
 
@@ -31,6 +32,7 @@ def test_ratios_and_goals():
     assert cells["on the line"][1] == "< 20 us: MISSED"            # the goal is strict
     assert cells["too slow"][1] == "< 20 us: MISSED"
     assert cells["own reference"][0] == "4.00x"
+    assert cells["threads"][1] == ">= 1.8x on the best times (1.79x): MISSED"
 
 
 def test_markdown_and_results_file(tmp_path, capsys):
