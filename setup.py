@@ -7,6 +7,7 @@ falls back to the generated numpy kernels (and says so once at run time).
 import concurrent.futures
 import glob
 import os
+import re
 import sys
 
 from setuptools import Extension, setup
@@ -34,13 +35,18 @@ class OptionalBuildExt(build_ext):
 
     def _changed_in_parallel(self, compile_one, ext):
         """The compiler's compile(), run on the sources whose object file is missing or older
-        than the source or a header of generated/c, one compiler process per CPU."""
-        headers = glob.glob("generated/c/*.h")
+        than the source or a header it includes, one compiler process per CPU."""
+        def includes(source):
+            here = os.path.dirname(source)
+            with open(source, encoding="utf-8") as fh:
+                names = re.findall(r'^#include "([^"]+)"', fh.read(), re.M)
+            return [os.path.join(here, n) for n in names if os.path.exists(os.path.join(here, n))]
 
         def stale(source, obj):
             if self.force or not os.path.exists(obj):
                 return True
-            return any(os.path.getmtime(dep) > os.path.getmtime(obj) for dep in [source] + headers)
+            return any(os.path.getmtime(dep) > os.path.getmtime(obj)
+                       for dep in [source] + includes(source))
 
         def compile_changed(sources, output_dir=None, **kwargs):
             objects = self.compiler.object_filenames(sources, output_dir=output_dir or "")

@@ -85,6 +85,31 @@ def test_general_broadcast_path_equals_grid_path():
     np.testing.assert_array_equal(whipple.charpoly(stack(designs), v), cp[np.arange(30), np.arange(30)])
 
 
+@pytest.mark.parametrize("grid", ["coarse", "irregular", "repeated", "descending", "signs"])
+def test_warm_start_on_awkward_speed_grids(grid):
+    """The grid kernel extrapolates the factorization from the previous two speeds: on coarse,
+    irregular, repeated (v1 == v0), descending and sign-changing speed grids its roots agree
+    with solving every point from scratch (index path) to 1e-12 of the spectrum's size, and
+    each root satisfies its polynomial to rounding (backward error <= 1e-13)."""
+    rng = np.random.default_rng(21)
+    v = {"coarse": np.linspace(0.0, 10.0, 12),
+         "irregular": np.sort(rng.uniform(0.0, 12.0, 300)),
+         "repeated": np.repeat(np.linspace(0.5, 9.0, 60), 3),
+         "descending": np.linspace(10.0, 0.0, 250),
+         "signs": np.linspace(-6.0, 6.0, 241)}[grid]
+    designs = [random_bicycle(random.Random(k)) for k in range(40)]
+    warm = whipple.eigenvalues(stack(designs, (40, 1)), v[None, :])          # grid path
+    cold = whipple.eigenvalues(stack([d for d in designs for _ in v]),       # index path
+                               np.tile(v, 40)).reshape(warm.shape)
+    scale = np.abs(cold).max(axis=-1, keepdims=True)
+    assert (np.abs(warm - cold) <= 1e-12 * scale).all()
+    a = whipple.charpoly(stack(designs, (40, 1)), v[None, :])                 # (40, nv, 5)
+    powers = warm[..., None] ** np.arange(4, -1, -1)                          # s^4 .. s^0
+    residual = np.abs((powers * a[..., None, :]).sum(-1))
+    size = (np.abs(powers) * np.abs(a[..., None, :])).sum(-1)
+    assert (residual <= 1e-13 * size).all()
+
+
 def test_warm_started_sweep_is_accurate_and_thread_independent(monkeypatch):
     """Long rows of speeds (more than one warm run of 4096): every root has a backward error
     below 1e-13 and the result does not depend on the thread count."""

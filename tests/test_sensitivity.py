@@ -227,9 +227,12 @@ def test_broadcasting_equals_one_design_at_a_time(designs, backend):
         np.testing.assert_array_equal(s["capsize"][i, 0], s1["capsize"])
         np.testing.assert_array_equal(e[i], whipple.eigenvalue_sensitivities(one, v[0],
                                                                              backend=backend))
-    # speeds transposed against designs: the general (non-grid) layout
+    # speeds transposed against designs: the general (non-grid) layout solves every point from
+    # scratch while the grid warm-starts along the speeds, so the eigenvalues (and with them
+    # the gradients) agree to rounding, not bit for bit
     et = whipple.eigenvalue_sensitivities({k: a.T for k, a in sub.items()}, v.T, backend=backend)
-    np.testing.assert_array_equal(et.transpose(1, 0, 2, 3), e)
+    scale = np.abs(e).max()
+    np.testing.assert_allclose(et.transpose(1, 0, 2, 3), e, rtol=1e-10, atol=1e-12 * scale)
 
 
 def test_missing_speed_gives_nan_gradient():

@@ -2204,13 +2204,18 @@ static void bg_factors(const double re[4], const double im[4], double x[4])
     }
 }
 
-/* At most three plain Newton steps on the coefficient-matching equations of the factorization
-   (the Jacobian's closed-form inverse as in bg_qr_newton4_); true once the factorization is
-   exact to rounding level by bg_qr_fact_ok_. */
+/* Newton steps allowed for a warm start before falling back to a full solve. Measured on 1000
+   random bicycles (bench/, sweeps of 0..10 m/s): three steps accept 37 % of the points of a
+   100-speed sweep, four 98 %, six 99 %; more gain nothing. */
+#define BG_WARM_NEWTON_STEPS 6
+
+/* At most BG_WARM_NEWTON_STEPS plain Newton steps on the coefficient-matching equations of the
+   factorization (the Jacobian's closed-form inverse as in bg_qr_newton4_); true once the
+   factorization is exact to rounding level by bg_qr_fact_ok_. */
 static int bg_newton_factors(double x[4], const double c[4])
 {
     int it;
-    for (it = 0; it < 3; ++it) {
+    for (it = 0; it < BG_WARM_NEWTON_STEPS; ++it) {
         double F[4], d[4], da, db, g, det, inv, Wv, T;
         if (bg_qr_fact_ok_(x, c)) return 1;
         F[0] = x[0] + x[2] - c[0];
@@ -2237,35 +2242,51 @@ static int bg_newton_factors(double x[4], const double c[4])
     return bg_qr_fact_ok_(x, c);
 }
 
-/* Roots at one point of a speed sweep, warm-started: the previous point's factorization
-   (*have != 0) is refined by Newton's method on the factor coefficients and accepted only when
-   it reproduces the polynomial to rounding level (the solver's own criterion); otherwise, and
-   at v = 0 or a zero root, the quartic is solved from scratch. */
-static int bg_roots_warm(const double *c, double v, double fx[4], int *have, double *out)
+/* Warm-start state along one row of speeds: the last accepted factorization fx, at speed v1,
+   and when the one before it belongs to the same chain of warm starts (have == 2), that one,
+   fp at speed v0. */
+typedef struct {
+    double fx[4], fp[4], v1, v0;
+    int have;                        /* 0: nothing (solve cold), 1: fx, 2: fx and fp */
+} bg_warm;
+
+/* Roots at one point of a speed sweep, warm-started: the factorization predicted from the
+   previous two speeds (linear extrapolation in v; the previous one alone after a cold solve)
+   is refined by Newton's method on the factor coefficients and accepted only when it
+   reproduces the polynomial to rounding level (the solver's own criterion); otherwise, and at
+   v = 0 or a zero root, the quartic is solved from scratch. */
+static int bg_roots_warm(const double *c, double v, bg_warm *w, double *out)
 {
     double a[5], re[4], im[4], cm[4], x[4];
-    int warm = 0;
+    int k, warm = 0;
     bg_polynomial(c, v, a);
-    if (*have && a[1] != 0.0 && a[3] != 0.0 && a[4] != 0.0) {
+    if (w->have && a[1] != 0.0 && a[3] != 0.0 && a[4] != 0.0) {
         double inv = 1.0 / a[0];
+        double t = (w->have == 2 && w->v1 != w->v0) ? (v - w->v1) / (w->v1 - w->v0) : 0.0;
         cm[0] = a[1] * inv;
         cm[1] = a[2] * inv;
         cm[2] = a[3] * inv;
         cm[3] = a[4] * inv;
-        x[0] = fx[0]; x[1] = fx[1]; x[2] = fx[2]; x[3] = fx[3];
+        for (k = 0; k < 4; ++k) x[k] = w->fx[k] + t * (w->fx[k] - w->fp[k]);
         if (bg_newton_factors(x, cm) && isfinite(x[0] + x[1] + x[2] + x[3])) {
             bg_qr_quad_(x[0], x[1], &re[0], &im[0], &re[1], &im[1]);
             bg_qr_quad_(x[2], x[3], &re[2], &im[2], &re[3], &im[3]);
             bg_sort4(re, im);
-            fx[0] = x[0]; fx[1] = x[1]; fx[2] = x[2]; fx[3] = x[3];
+            for (k = 0; k < 4; ++k) {
+                w->fp[k] = w->fx[k];
+                w->fx[k] = x[k];
+            }
+            w->v0 = w->v1;
+            w->have = 2;
             warm = 1;
         }
     }
     if (!warm) {
         if (bg_quartic_roots(a, re, im) != 0) return BG_ERR_DOMAIN;
-        bg_factors(re, im, fx);
-        *have = 1;
+        bg_factors(re, im, w->fx);
+        w->have = 1;
     }
+    w->v1 = v;
     bg_write_roots(re, im, out);
     return BG_OK;
 }
@@ -2274,8 +2295,7 @@ int bg_whipple_eigenvalues_grid(int64_t ndesigns, const double *coef, int64_t nv
                                 int64_t first, int64_t count, double *out)
 {
     int64_t i;
-    double fx[4] = {0.0, 0.0, 0.0, 0.0};
-    int have = 0;
+    bg_warm w = { {0.0, 0.0, 0.0, 0.0}, {0.0, 0.0, 0.0, 0.0}, 0.0, 0.0, 0 };
     int rc = bg_check_grid(ndesigns, coef, nv, v, first, count);
     if (rc != BG_OK || count == 0) return rc;
     if (out == NULL) return BG_ERR_NULL;
@@ -2283,8 +2303,8 @@ int bg_whipple_eigenvalues_grid(int64_t ndesigns, const double *coef, int64_t nv
         int64_t d = first / nv, k = first % nv;
         const double *c = coef + d * BG_WHIPPLE_N_COEFFICIENTS;
         for (i = 0; i < count; ++i) {
-            if (k % BG_WHIPPLE_WARM_RUN == 0) have = 0;     /* fixed cold restarts */
-            rc = bg_roots_warm(c, v[k], fx, &have, out + 8 * i);
+            if (k % BG_WHIPPLE_WARM_RUN == 0) w.have = 0;   /* fixed cold restarts */
+            rc = bg_roots_warm(c, v[k], &w, out + 8 * i);
             if (rc != BG_OK) return rc;
             if (++k == nv) {
                 k = 0;

@@ -61,10 +61,10 @@ extern "C" {
 #define BG_WHIPPLE_N_CANONICAL 16
 #define BG_WHIPPLE_N_COEFFICIENTS 11
 
-/* bg_whipple_eigenvalues_grid refines each speed's roots from the previous speed's (a warm
-   start, checked to rounding level, else a full solve) and starts cold at every speed index
-   that is a multiple of this, so results do not depend on how a sweep is split into chunks
-   that start at such indices. */
+/* bg_whipple_eigenvalues_grid refines each speed's roots from the previous speeds' (a warm
+   start extrapolated from the last two speeds, checked to rounding level, else a full solve)
+   and starts cold at every speed index that is a multiple of this, so results do not depend
+   on how a sweep is split into chunks that start at such indices. */
 #define BG_WHIPPLE_WARM_RUN 4096
 
 /* M, C1, K0, K2 (each 2 x 2 row-major, in that order: 16 doubles) of n designs. */
