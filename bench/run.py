@@ -105,7 +105,9 @@ def _goal_text(goal, ratio, median):
     kind, value = goal[:2]
     if kind == "best-ratio":          # judged on a ratio the caller computed from best times
         best = goal[2]
-        return (f">= {value:g}x on the best times ({best:.2f}x): "
+        host = (f"; the host's own ceiling in this run {goal[3]:.2f}x"
+                if len(goal) > 3 and isinstance(goal[3], float) else "")
+        return (f">= {value:g}x on the best times ({best:.2f}x{host}): "
                 + ("met" if best >= value else "MISSED"))
     if kind == "ratio":
         return f">= {value:g}x: " + ("met" if ratio is not None and ratio >= value else "MISSED")
@@ -218,12 +220,13 @@ def multicore(table, P, v, eig_buf, ok_buf, quick):
     t1 = table.add(group, "eigenvalues, BIKEGEN_NUM_THREADS=1, out= reused", "per point",
                    stats(one), npts)
     # the goal is judged on the best times: on a shared host a neighbour's burst slows a
-    # two-thread run more than a one-thread run, which the medians mix in (the note below
-    # gives the medians' view and the host's own ceiling beside it)
+    # two-thread run more than a one-thread run, which the medians mix in; the host's own
+    # ceiling for this kernel, measured right after, is printed beside it
     best = min(one) / min(many)
+    ceiling = _process_ceiling(ncpu, 3 if quick else 8)
     table.add(group, f"eigenvalues, BIKEGEN_NUM_THREADS={ncpu}, out= reused", "per point",
               stats(many), npts, ref=t1,
-              goal=("best-ratio", 1.8, best) if ncpu == 2 and not quick else None)
+              goal=("best-ratio", 1.8, best, ceiling) if ncpu == 2 and not quick else None)
     os.environ["BIKEGEN_NUM_THREADS"] = str(ncpu)
     table.add(group, f"eigenvalues, BIKEGEN_NUM_THREADS={ncpu}, new output array", "per point",
               timeit(lambda: whipple.eigenvalues(P, v), repeat=3), npts, ref=t1)
@@ -237,13 +240,13 @@ def multicore(table, P, v, eig_buf, ok_buf, quick):
               timeit(lambda: whipple.is_stable(P, v, out=ok_buf), repeat=5), npts, ref=t1s)
     os.environ["BIKEGEN_NUM_THREADS"] = "1"
     paired = statistics.median(a / b for a, b in zip(one, many))
-    ceiling = _process_ceiling(ncpu, 3 if quick else 8)
     table.note(f"multi-core, {pairs} interleaved pairs of 1 and {ncpu} threads: median of the "
                f"paired ratios {paired:.2f}x, ratio of the best times {min(one) / min(many):.2f}x; "
                f"CPU time / wall time of the {ncpu}-thread runs: median "
                f"{statistics.median(util):.2f} (ideal {ncpu}); the machine's own ceiling for "
                f"this kernel in this run ({ncpu} independent single-thread processes at once "
-               f"vs one alone): {ceiling}")
+               f"vs one alone): "
+               + (f"{ceiling:.2f}x" if isinstance(ceiling, float) else ceiling))
 
 
 _WORKER = """
@@ -286,7 +289,7 @@ def _process_ceiling(nproc, sweeps, n=1000):
         together = min(launch(nproc) for _ in range(2))
     except (OSError, ValueError) as exc:
         return f"not measured ({type(exc).__name__}: {exc})"
-    return f"{nproc * alone / together:.2f}x"
+    return nproc * alone / together
 
 
 def calls(table):

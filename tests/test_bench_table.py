@@ -20,6 +20,7 @@ def _table():
     t.add("calls", "too slow", "per call", (30e-6, 30e-6, 30e-6), 1, goal=("time", 20e-6))
     t.add("calls", "own reference", "per call", (10e-6,) * 3, 1, ref=40e-6)
     t.add("calls", "threads", "per call", (10e-6,) * 3, 1, goal=("best-ratio", 1.8, 1.79))
+    t.add("calls", "host", "per call", (10e-6,) * 3, 1, goal=("best-ratio", 1.8, 1.85, 1.9))
     return t
 
 
@@ -33,6 +34,8 @@ def test_ratios_and_goals():
     assert cells["too slow"][1] == "< 20 us: MISSED"
     assert cells["own reference"][0] == "4.00x"
     assert cells["threads"][1] == ">= 1.8x on the best times (1.79x): MISSED"
+    assert cells["host"][1] == (">= 1.8x on the best times (1.85x; the host's own ceiling in "
+                                "this run 1.90x): met")
 
 
 def test_markdown_and_results_file(tmp_path, capsys):
