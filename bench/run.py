@@ -207,9 +207,17 @@ def multicore(table, P, v, eig_buf, ok_buf, quick):
     for threads in ("1", str(ncpu)):                      # warm both (pool, caches)
         os.environ["BIKEGEN_NUM_THREADS"] = threads
         whipple.eigenvalues(P, v, out=eig_buf)
+    # each multi-thread timing follows a short untimed multi-thread call (a fifth of the sweep),
+    # as in a loop of sweeps: right after a one-thread run the host wakes the idle CPU slowly
+    # (seen here: the first multi-thread call after it up to 10 ms slower)
+    rows = max(1, P.table.shape[0] // 5)
+    P_wake = whipple.parameters({name: P[name][:rows] for name in whipple.PARAMETERS})
+    wake_buf = np.empty((rows, v.size, 4), dtype=complex)
     for _ in range(pairs):
         for threads, bucket in (("1", one), (str(ncpu), many)):
             os.environ["BIKEGEN_NUM_THREADS"] = threads
+            if bucket is many:
+                whipple.eigenvalues(P_wake, v, out=wake_buf)
             c0, t0 = _cpu_time(), time.perf_counter()
             whipple.eigenvalues(P, v, out=eig_buf)
             dt = time.perf_counter() - t0
