@@ -18,6 +18,9 @@ from . import params as _params
 COEFFICIENTS = ("a0", "b1", "c0", "c2", "d1", "d3", "e0", "e2", "r0", "r2", "r4")
 _I = {name: k for k, name in enumerate(COEFFICIENTS)}
 
+#: Speeds taking the single-call path: plain and numpy real scalars (not bool).
+_SCALARS = (float, int, np.floating, np.integer)
+
 _d, _i64, _pi64, _u8 = _clib._d, _clib._i64, _clib._pi64, _clib._u8
 #: C entry points of a linear model (generated/c/bikegen_whipple.h), without the prefix.
 SIGNATURES = {
@@ -137,7 +140,8 @@ class LinearModel:
 
     def _per_point(self, kind, p, v, backend, out=None):
         backend = self.backend(backend)
-        if out is None and backend == "c" and (type(v) is float or type(v) is int):
+        if (out is None and backend == "c" and isinstance(v, _SCALARS)
+                and not isinstance(v, bool)):
             p = self.validate(p)
             if p.shape == ():
                 return self._one_point(kind, p, float(v), backend)

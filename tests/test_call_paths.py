@@ -19,7 +19,8 @@ from generated import whipple, whipple_nonlinear
 
 pytestmark = pytest.mark.skipif(whipple.backend() != "c", reason="the fast paths are C only")
 
-SPEEDS = (0.0, 0.3, 4.292383, 5.0, 6.0242, 12.5, -3.0, 7)
+SPEEDS = (0.0, 0.3, 4.292383, 5.0, 6.0242, 12.5, -3.0, 7, np.float64(4.5), np.float32(2.5),
+          np.int64(3))
 
 
 def _designs(n=25):
@@ -39,6 +40,13 @@ def test_one_point_equals_array_path(kind):
             assert np.array_equal(fast, general), (kind, v)
             from_dict = fn(p, v)                            # dict -> scalar validation
             assert np.array_equal(from_dict, general)
+
+
+def test_bool_speed_is_refused_on_every_path():
+    P = whipple.parameters(whipple.benchmark_parameters())
+    for bad in (True, np.bool_(True), np.array(True)):
+        with pytest.raises(TypeError, match="parameter 'v'"):
+            whipple.eigenvalues(P, bad)
 
 
 def test_one_point_rejects_bad_speed():
