@@ -364,13 +364,42 @@ def stable_intervals(coef):
     constant, so one test point per gap decides it. Boundary speeds themselves are marginal,
     not stable, so two stable gaps meeting at a speed stay two intervals. ``high`` may be inf.
     """
-    c = np.asarray(coef, dtype=np.float64)
-    speeds = _positive_sqrt(np.stack(_squared_cuts(c[None, :]), axis=1)[0])
-    cuts = [0.0] + sorted({float(x) for x in speeds if np.isfinite(x)})
+    c = dict(zip(COEFFICIENTS, (float(x) for x in np.asarray(coef, dtype=np.float64))))
+    cuts = [0.0] + sorted({math.sqrt(x) for x in _squared_cuts_one(c)
+                           if x > 0 and math.isfinite(x)})
     tests = [0.5 * (a + b) for a, b in zip(cuts[:-1], cuts[1:])] + [2.0 * cuts[-1] + 1.0]
-    stable = lienard_chipart(c, np.asarray(tests))
     highs = cuts[1:] + [math.inf]
-    return [(lo, hi) for lo, hi, ok in zip(cuts, highs, stable) if ok]
+    return [(lo, hi) for lo, hi, v in zip(cuts, highs, tests) if _lienard_chipart_one(c, v)]
+
+
+def _squared_cuts_one(c):
+    """:func:`_squared_cuts` of one design (``c``: name -> float), as a list of the candidate
+    v^2 that exist (the same operations on floats)."""
+    out = []
+    A, B, C = c["r4"], c["r2"], c["r0"]
+    if A == 0.0:
+        if B != 0.0:
+            out.append(-C / B)
+    else:
+        disc = B * B - 4.0 * A * C
+        if disc >= 0.0:
+            q = -0.5 * (B + math.copysign(math.sqrt(disc), B))
+            out.extend([q / A, C / q] if q != 0.0 else [0.0])
+    if c["d3"] != 0.0:
+        out.append(-c["d1"] / c["d3"])
+    if c["e2"] != 0.0:
+        out.append(-c["e0"] / c["e2"])
+    return out
+
+
+def _lienard_chipart_one(c, v):
+    """:func:`lienard_chipart` of one design at one speed, on floats."""
+    v2 = v * v
+    a1 = c["b1"] * v
+    a3 = (c["d1"] + c["d3"] * v2) * v
+    a4 = c["e0"] + c["e2"] * v2
+    d3 = v2 * (c["r0"] + v2 * (c["r2"] + v2 * c["r4"]))
+    return a1 > 0 and a3 > 0 and a4 > 0 and d3 > 0
 
 
 def stable_width(coef, vmax):

@@ -150,3 +150,30 @@ def test_nonlinear_single_state_checks_its_inputs():
     frozen.setflags(write=False)                   # read-only input: same result
     assert np.array_equal(whipple_nonlinear.state_derivatives(P, frozen, np.ones(3))[1],
                           whipple_nonlinear.state_derivatives(P, q, np.ones(3))[1])
+
+
+def test_one_design_stable_intervals_use_the_same_cuts_as_the_vectorized_code():
+    """boundaries()['stable'] of one design runs on floats (bikegen.linear._squared_cuts_one,
+    _lienard_chipart_one); its cut points and verdicts equal the vectorized helpers used for
+    many designs, on random designs and on crafted rows that hit every branch (r4 = 0, r4 = r2
+    = 0, negative discriminant, q = 0, d3 = 0, e2 = 0)."""
+    from bikegen import linear
+    rng = random.Random(8)
+    rows = [whipple.coefficients(p) for p in _designs(60)]
+    base = np.array(whipple.coefficients(whipple.benchmark_parameters()))
+    I = {n: k for k, n in enumerate(linear.COEFFICIENTS)}
+    for changes in ({"r4": 0.0}, {"r4": 0.0, "r2": 0.0}, {"r0": 1e9}, {"r2": 0.0, "r0": 0.0},
+                    {"d3": 0.0}, {"e2": 0.0}, {"d1": -5.0}, {"e0": -1.0}):
+        row = base.copy()
+        for k, val in changes.items():
+            row[I[k]] = val
+        rows.append(row)
+    for row in rows:
+        c = dict(zip(linear.COEFFICIENTS, (float(x) for x in row)))
+        vec = np.stack(linear._squared_cuts(row[None, :]), axis=1)[0]
+        assert sorted(x for x in vec if np.isfinite(x)) == sorted(linear._squared_cuts_one(c))
+        for v in [rng.uniform(0.0, 20.0) for _ in range(20)]:
+            assert bool(linear.lienard_chipart(row, np.array(v))) == linear._lienard_chipart_one(c, v)
+        width = linear.stable_width(row[None, :], 30.0)[0]
+        want = sum(min(hi, 30.0) - lo for lo, hi in linear.stable_intervals(row) if lo < 30.0)
+        assert width == pytest.approx(want, abs=1e-9)
