@@ -149,3 +149,13 @@ def why_not():
 def ptr(arr, kind=_d):
     """ctypes pointer to a contiguous numpy array."""
     return arr.ctypes.data_as(kind)
+
+
+def address(arr):
+    """Address of a C-contiguous array, for arguments declared ``c_void_p`` (cheaper than a
+    ctypes pointer object: the buffer-protocol route serves writeable, non-empty arrays;
+    read-only or empty ones go through ``ctypes.data``). The caller keeps ``arr`` alive."""
+    try:
+        return ctypes.addressof(ctypes.c_char.from_buffer(arr))
+    except (TypeError, ValueError):
+        return arr.ctypes.data

@@ -11,6 +11,7 @@ import os
 import threading
 
 MIN_CHUNK = 1 << 15
+_CPUS = os.cpu_count() or 1          # read once: os.cpu_count() costs microseconds per call
 _POOL = None
 _POOL_SIZE = 0
 _LOCK = threading.Lock()
@@ -27,7 +28,7 @@ def num_threads():
         if n < 1:
             raise ValueError(f"BIKEGEN_NUM_THREADS must be a positive integer, got {text!r}")
         return n
-    return os.cpu_count() or 1
+    return _CPUS
 
 
 def _pool(n):

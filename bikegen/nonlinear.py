@@ -90,13 +90,7 @@ class Trajectory(typing.NamedTuple):
     stats: dict
 
 
-def _p(arr):
-    """Address of a C-contiguous float64 / int64 array (the buffer-protocol route is the cheap
-    one for writeable, non-empty arrays; read-only or empty ones go through ``ctypes.data``)."""
-    try:
-        return ctypes.addressof(ctypes.c_char.from_buffer(arr))
-    except (TypeError, ValueError):
-        return arr.ctypes.data
+_p = _clib.address
 
 
 # -- argument checks ------------------------------------------------------------------------

@@ -26,7 +26,7 @@ N_STATE, N_INPUT = 4, 2
 STATE_NAMES = ("theta", "theta_d", "phi", "v_r")
 INPUT_NAMES = ("v_m1", "v_m2")
 
-_d = ctypes.POINTER(ctypes.c_double)
+_d = ctypes.c_void_p                  # arrays are passed as addresses (_clib.address)
 _i64 = ctypes.c_int64
 SIGNATURES = {
     "f": [_i64, _d, _d, _i64, _d, _d],
@@ -57,6 +57,21 @@ def _check_steer(X):
                          f"(-pi/2, pi/2) (point {i} of the flattened batch)")
 
 
+_address = _clib.address
+
+
+def _one_state(x, u):
+    """(1, 4) and (1, 2) rows when x and u are one state and one input as C-contiguous float64
+    vectors with finite entries and |phi| < pi/2 (the single-call fast path); None otherwise
+    (the general path then validates and reports)."""
+    if (type(x) is np.ndarray and type(u) is np.ndarray and x.shape == (N_STATE,)
+            and u.shape == (N_INPUT,) and x.dtype == np.float64 and u.dtype == np.float64
+            and x.flags.c_contiguous and u.flags.c_contiguous
+            and math.isfinite(x.dot(x) + u.dot(u)) and abs(x[2]) < math.pi / 2):
+        return x.reshape(1, N_STATE), u.reshape(1, N_INPUT)
+    return None
+
+
 class PlantModel:
     """Kernels of the plant; ``generated/plant.py`` holds the public API and the docs."""
 
@@ -75,6 +90,10 @@ class PlantModel:
 
     def _prepare(self, x, u, p):
         P = self.validate(p)
+        if P.shape == ():
+            one = _one_state(x, u)
+            if one is not None:
+                return one[0], one[1], P.table, ()
         x = _as_vectors("x", x, N_STATE)
         u = _as_vectors("u", u, N_INPUT)
         try:
@@ -116,9 +135,9 @@ class PlantModel:
 
             def work(start, stop):
                 p = T if T.shape[0] == 1 else T[start:stop]
-                self._check(fn(stop - start, _clib.ptr(X[start:stop]), _clib.ptr(U[start:stop]),
-                               p.shape[0], _clib.ptr(p), *extra,
-                               *(_clib.ptr(o[start:stop]) for o in outs)), name)
+                self._check(fn(stop - start, _address(X[start:stop]), _address(U[start:stop]),
+                               p.shape[0], _address(p), *extra,
+                               *(_address(o[start:stop]) for o in outs)), name)
 
             # a few hundred ns per point: threads only for large batches
             _parallel.run(n, work)

@@ -177,3 +177,26 @@ def test_one_design_stable_intervals_use_the_same_cuts_as_the_vectorized_code():
         width = linear.stable_width(row[None, :], 30.0)[0]
         want = sum(min(hi, 30.0) - lo for lo, hi in linear.stable_intervals(row) if lo < 30.0)
         assert width == pytest.approx(want, abs=1e-9)
+
+
+def test_plant_single_state_equals_general_path():
+    """One plant state and input as float64 vectors take a short path (bikegen.plant
+    _one_state); results are the general path's bits, and bad states are still refused with
+    the general path's words."""
+    from generated import plant
+    rng = np.random.default_rng(3)
+    P = plant.parameters(plant.nominal_parameters())
+    for _ in range(20):
+        x = np.array([rng.normal(0, 0.3), rng.normal(), rng.uniform(-1.4, 1.4), rng.uniform(0, 3)])
+        u = rng.normal(size=2)
+        assert np.array_equal(plant.f(x, u, P), plant.f(list(x), list(u), P))
+        for a, b in zip(plant.jacobians(x, u, P), plant.jacobians(x[None], u[None], P)):
+            assert np.array_equal(a, b[0])
+        assert np.array_equal(plant.rk4_step(x, u, P, 0.01),
+                              plant.rk4_step(list(x), list(u), P, 0.01))
+    with pytest.raises(ValueError, match=r"steering angle phi"):
+        plant.f(np.array([0.0, 0.0, 1.6, 1.0]), np.zeros(2), P)
+    with pytest.raises(ValueError, match=r"'x'"):
+        plant.f(np.array([0.0, np.nan, 0.1, 1.0]), np.zeros(2), P)
+    with pytest.raises(ValueError, match=r"'u'"):
+        plant.f(np.zeros(4), np.zeros(3), P)
