@@ -332,6 +332,24 @@ def calls(table):
         table.note(f"BicycleParameters single call not measured: {type(exc).__name__}: {exc}")
 
 
+def plant_calls(table):
+    """The controller plant (Chidzonga & Eitelberg) one state at a time, as in a control loop:
+    the C kernels against the generated numpy kernels."""
+    from generated import plant
+    group = "controller plant: one state per call (a control loop), 1 thread"
+    P = plant.parameters(plant.nominal_parameters())
+    x, u = np.array([0.05, 0.0, 0.2, 0.5]), np.array([0.1, -0.2])
+    for name, fn, extra in (("f", plant.f, ()), ("jacobians", plant.jacobians, ()),
+                            ("rk4_step", plant.rk4_step, (0.01,))):
+        ref = table.add(group, f"plant.{name}, numpy backend", "per call",
+                        timeit(lambda: fn(x, u, P, *extra, backend="numpy"), repeat=5,
+                               number=500), 1, ref=0)
+        if plant.backend() == "c":
+            table.add(group, f"plant.{name}, C, P = parameters(p)", "per call",
+                      timeit(lambda: fn(x, u, P, *extra), repeat=5, number=2000), 1, ref=ref,
+                      goal=("time", 20e-6))
+
+
 def memory(table, npts):
     """Peak memory beyond the output array for a large is_stable and eigenvalues sweep."""
     from generated import whipple
@@ -440,6 +458,7 @@ def main(argv=None):
     n = 200 if args.quick else 1000
     sweep(table, n, n, args.quick)
     calls(table)
+    plant_calls(table)
     extra = [m for m in ("nonlinear",) if (ROOT / "bench" / f"{m}.py").exists()]
     for name in extra:
         __import__(f"bench.{name}", fromlist=["run"]).run(table, args.quick)
