@@ -481,6 +481,23 @@ def _run(table, quick, wnl, timeit):
         traj["ends"] = wnl.simulate(P, q0, ui0, t_ends, rtol=RTOL, atol=ATOL)
     table.add(g2, "simulate rk45, outputs at t = 0 and 10 s only", "per simulation",
               timeit(ours_ends, repeat=5), 1, ref=_ref(t_ivp))
+    if backend == "c":
+        # a batch of 32 such simulations (roll rates spread), one thread and all CPUs
+        nb = 8 if quick else 32
+        ui_b = np.repeat(ui0[None, :], nb, axis=0)
+        ui_b[:, 0] = np.linspace(0.1, 0.9, nb)
+        ncpu = os.cpu_count() or 1
+
+        def batch():
+            wnl.simulate_many(P, q0, ui_b, t, rtol=RTOL, atol=ATOL)
+        t_one = table.add(g2, f"simulate_many, {nb} simulations, 1 thread", "per simulation",
+                          timeit(batch, repeat=3), nb, ref=_ref(t_ivp))
+        if ncpu > 1:
+            os.environ["BIKEGEN_NUM_THREADS"] = str(ncpu)
+            table.add(g2, f"simulate_many, {nb} simulations, BIKEGEN_NUM_THREADS={ncpu} "
+                      "(ratio: vs 1 thread)", "per simulation", timeit(batch, repeat=3), nb,
+                      ref=t_one)
+            os.environ["BIKEGEN_NUM_THREADS"] = "1"
     tr = traj["rk45"]
     te = traj["ends"]
     K0, V0 = wnl.energy(P, tr.q[0], tr.u[0])

@@ -72,6 +72,19 @@ SIGNATURES = {
 }
 
 
+class BatchTrajectory(typing.NamedTuple):
+    """Result of :meth:`NonlinearModel.simulate_many` for a batch of shape S: t (nt,) s,
+    q (S + (nt, 8)), u (S + (nt, 8)); stats: dict of arrays of shape S (accepted, rejected,
+    evaluations, rows = output rows computed); status (S): 0, or the error code of a trajectory
+    that failed (its rows from ``rows`` on are NaN)."""
+
+    t: np.ndarray
+    q: np.ndarray
+    u: np.ndarray
+    stats: dict
+    status: np.ndarray
+
+
 class KernelError(RuntimeError):
     """A kernel failed on valid input (singular system, no convergence, step size).
     From :meth:`NonlinearModel.simulate`, ``trajectory`` holds the output rows computed before
@@ -143,6 +156,35 @@ def _positive(name, value, allow_inf=False):
         raise ValueError(f"{name}: must be positive{'' if allow_inf else ' and finite'}, "
                          f"got {value!r}")
     return x
+
+
+def _integrator_options(t, method, rtol, atol, max_step, first_step, dt, max_steps):
+    """Checked output times (float64, strictly increasing) and the integrator's options
+    (method code, rtol, atol, max_step or dt, first_step, max_steps) in the C kernel's order."""
+    t = np.ascontiguousarray(_array("t", t))
+    if t.ndim != 1 or t.size < 1:
+        raise ValueError(f"t: expected a 1-d array of output times, got shape {t.shape}")
+    if t.size > 1 and not (np.diff(t) > 0).all():
+        k = int(np.argmax(~(np.diff(t) > 0)))
+        raise ValueError(f"t: output times must be strictly increasing (t[{k}] = {t[k]!r}, "
+                         f"t[{k + 1}] = {t[k + 1]!r})")
+    if method not in METHODS:
+        raise ValueError(f"method: expected one of {sorted(METHODS)}, got {method!r}")
+    if method == "rk4":
+        if dt is None:
+            raise ValueError("dt: the fixed step is required for method='rk4'")
+        step = _positive("dt", dt)
+        rtol_, atol_, first = 1.0, 1.0, 0.0
+    else:
+        if dt is not None:
+            raise ValueError("dt: only for method='rk4' (use max_step / first_step)")
+        rtol_ = _positive("rtol", rtol)
+        atol_ = _positive("atol", atol)
+        step = _positive("max_step", max_step, allow_inf=True)
+        first = 0.0 if first_step is None else _positive("first_step", first_step)
+    if isinstance(max_steps, bool) or int(max_steps) != max_steps or max_steps < 1:
+        raise ValueError(f"max_steps: must be a positive integer, got {max_steps!r}")
+    return t, (METHODS[method], rtol_, atol_, step, first, int(max_steps))
 
 
 class NonlinearModel:
@@ -437,30 +479,8 @@ class NonlinearModel:
             raise ValueError(f"q0: expected shape (8,), got {q0.shape}")
         if u_ind0.shape != (3,):
             raise ValueError(f"u_ind0: expected shape (3,), got {u_ind0.shape}")
-        t = _array("t", t)
-        if t.ndim != 1 or t.size < 1:
-            raise ValueError(f"t: expected a 1-d array of output times, got shape {t.shape}")
-        if t.size > 1 and not (np.diff(t) > 0).all():
-            k = int(np.argmax(~(np.diff(t) > 0)))
-            raise ValueError(f"t: output times must be strictly increasing (t[{k}] = {t[k]!r}, "
-                             f"t[{k + 1}] = {t[k + 1]!r})")
-        if method not in METHODS:
-            raise ValueError(f"method: expected one of {sorted(METHODS)}, got {method!r}")
-        if method == "rk4":
-            if dt is None:
-                raise ValueError("dt: the fixed step is required for method='rk4'")
-            step = _positive("dt", dt)
-            rtol_, atol_, first = 1.0, 1.0, 0.0
-        else:
-            if dt is not None:
-                raise ValueError("dt: only for method='rk4' (use max_step / first_step)")
-            rtol_ = _positive("rtol", rtol)
-            atol_ = _positive("atol", atol)
-            step = _positive("max_step", max_step, allow_inf=True)
-            first = 0.0 if first_step is None else _positive("first_step", first_step)
-        if isinstance(max_steps, bool) or int(max_steps) != max_steps or max_steps < 1:
-            raise ValueError(f"max_steps: must be a positive integer, got {max_steps!r}")
-        max_steps = int(max_steps)
+        t, options = _integrator_options(t, method, rtol, atol, max_step, first_step, dt,
+                                         max_steps)
         constant = None
         if torques is None:
             constant = np.zeros(3)
@@ -478,8 +498,8 @@ class NonlinearModel:
             t_c, q0_c, u0_c = (np.ascontiguousarray(x) for x in (t, q0, u_ind0))
             torques_c = np.ascontiguousarray(constant)
             rc = self._c("simulate")(
-                _p(pt), _p(q0_c), _p(u0_c), _p(torques_c), METHODS[method], nt, _p(t_c),
-                rtol_, atol_, step, first, max_steps, _p(q), _p(u), _p(stats))
+                _p(pt), _p(q0_c), _p(u0_c), _p(torques_c), options[0], nt, _p(t_c),
+                *options[1:], _p(q), _p(u), _p(stats))
             info = {"accepted": int(stats[0]), "rejected": int(stats[1]),
                     "evaluations": int(stats[2])}
             if rc != 0:
@@ -495,14 +515,64 @@ class NonlinearModel:
         q, u = np.empty((nt, 8)), np.empty((nt, 8))
         progress = {"rows": 0, "accepted": 0, "rejected": 0, "evaluations": 0}
         try:
-            _integrate(rhs, np.concatenate([q0, u_ind0]), t, METHODS[method], rtol_, atol_,
-                       step, first, max_steps, q, u, progress)
+            _integrate(rhs, np.concatenate([q0, u_ind0]), t, *options, q, u, progress)
         except KernelError as exc:
             rows = progress.pop("rows")
             exc.trajectory = Trajectory(t[:rows].copy(), q[:rows], u[:rows], progress)
             raise
         progress.pop("rows")
         return Trajectory(t.copy(), q, u, progress)
+
+    def simulate_many(self, p, q0, u_ind0, t, torques=None, method="rk45", rtol=1e-9,
+                      atol=1e-12, max_step=np.inf, first_step=None, dt=None, max_steps=1000000,
+                      on_error="raise", backend=None):
+        if self.backend(backend) != "c":
+            raise RuntimeError("simulate_many() needs the compiled kernels; loop over "
+                               "simulate() with the numpy backend instead")
+        if on_error not in ("raise", "nan"):
+            raise ValueError(f"on_error: expected 'raise' or 'nan', got {on_error!r}")
+        if callable(torques):
+            raise TypeError("torques: simulate_many takes constant torques (..., 3); use "
+                            "simulate() for torques that depend on t, q, u")
+        backend, P, pt, r, shape = self._setup(p, backend, q0=(q0, 8), u_ind0=(u_ind0, 3),
+                                               torques=(torques, 3))
+        t, options = _integrator_options(t, method, rtol, atol, max_step, first_step, dt,
+                                         max_steps)
+        n, nt = int(np.prod(shape, dtype=np.int64)), t.size
+        q0s, u0s = r["q0"], r["u_ind0"]
+        tq = np.zeros((1, 3)) if r["torques"] is None else r["torques"]
+        q, u = np.full((n, nt, 8), np.nan), np.full((n, nt, 8), np.nan)
+        stats = np.zeros((n, 4), dtype=np.int64)
+        status = np.zeros(n, dtype=np.int64)
+        fn = self._c("simulate")
+
+        def work(start, stop):
+            for i in range(start, stop):
+                pi = pt[i if pt.shape[0] > 1 else 0]
+                ti = tq[i if tq.shape[0] > 1 else 0]
+                status[i] = fn(_p(pi), _p(q0s[i]), _p(u0s[i]), _p(ti), options[0], nt, _p(t),
+                               *options[1:], _p(q[i]), _p(u[i]), _p(stats[i]))
+                q[i, stats[i, 3]:] = np.nan          # rows past a failure stay NaN
+                u[i, stats[i, 3]:] = np.nan
+
+        # one trajectory is milliseconds of work: chunks of a few trajectories per thread
+        _parallel.run(n, work, max_chunk=64, min_chunk=1)
+        result = BatchTrajectory(
+            t.copy(), q.reshape(shape + (nt, 8)), u.reshape(shape + (nt, 8)),
+            {"accepted": stats[:, 0].reshape(shape), "rejected": stats[:, 1].reshape(shape),
+             "evaluations": stats[:, 2].reshape(shape), "rows": stats[:, 3].reshape(shape)},
+            status.reshape(shape))
+        bad = np.flatnonzero(status)
+        if bad.size and on_error == "raise":
+            i = int(bad[0])
+            where = np.unravel_index(i, shape) if shape else ()
+            try:
+                self._check(int(status[i]), f"simulate_many: trajectory {tuple(int(k) for k in where)}"
+                            f" ({bad.size} of {n} failed)")
+            except (KernelError, ValueError) as exc:
+                exc.batch = result
+                raise
+        return result
 
     def _rhs(self, pt, backend, torques):
         """f(t, y) -> (y', q, u) for the integrator (module docstring)."""

@@ -5067,6 +5067,25 @@ def simulate(p, q0, u_ind0, t, torques=None, method="rk45", rtol=1e-9, atol=1e-1
                            max_steps=max_steps, backend=backend)
 
 
+def simulate_many(p, q0, u_ind0, t, torques=None, method="rk45", rtol=1e-9, atol=1e-12,
+                  max_step=np.inf, first_step=None, dt=None, max_steps=1000000,
+                  on_error="raise", backend=None):
+    """:func:`simulate` for a batch: designs p, initial states q0 (..., 8), u_ind0 (..., 3) and
+    constant torques (..., 3) broadcast to a batch shape S, each trajectory integrated in C
+    (the same kernel as :func:`simulate`, bit for bit), the batch spread over
+    ``BIKEGEN_NUM_THREADS`` threads. C backend only.
+
+    Returns a :class:`bikegen.nonlinear.BatchTrajectory`: t (nt,), q and u (S + (nt, 8)),
+    stats (arrays of shape S), status (S): 0, or the error code of a trajectory that failed
+    (max_steps reached, step size too small, singular system); its rows from stats['rows'] on
+    are NaN. ``on_error='raise'`` (default) raises for the first failed trajectory after all
+    have run, with the whole result as the exception's ``batch``; ``'nan'`` returns it.
+    """
+    return _MODEL.simulate_many(p, q0, u_ind0, t, torques=torques, method=method, rtol=rtol,
+                                atol=atol, max_step=max_step, first_step=first_step, dt=dt,
+                                max_steps=max_steps, on_error=on_error, backend=backend)
+
+
 def steady_turn(p, roll, v, steer=None, backend=None):
     """The steady turn of the free bicycle at roll angle ``roll`` (rad) and rear contact speed
     ``v`` (m/s): constant roll, steer and yaw rate, u4 = u7 = 0, zero independent accelerations

@@ -530,3 +530,59 @@ def test_threaded_batches_equal_one_thread(monkeypatch):
     bad[n - 5, 3] = np.nan                           # in the last chunk
     with pytest.raises(ValueError, match="q"):
         wnl.state_derivatives(P, bad, ui)
+
+
+@pytest.mark.skipif(wnl.backend() != "c", reason="simulate_many is C only")
+def test_simulate_many_equals_simulate_trajectory_by_trajectory(monkeypatch):
+    """A batch (two designs x three initial states, per-state torques) gives each trajectory
+    bit for bit what simulate() gives it alone, on one thread and on several."""
+    bikes = _bikes(1, seed=30)                                   # the benchmark and one more
+    p = {k: np.array([[b[k]] for b in bikes]) for k in bikes[0]}   # shape (2, 1)
+    rng = np.random.default_rng(31)
+    q0 = wnl.configuration(p, rng.uniform(-0.05, 0.05, 3), rng.uniform(-0.05, 0.05, 3))
+    assert q0.shape == (2, 3, 8)                                 # pitch of each design
+    ui = np.stack([rng.normal(0, 0.3, 3), -rng.uniform(10, 20, 3), np.zeros(3)], axis=-1)
+    T = np.stack([np.zeros(3), np.zeros(3), rng.normal(0, 0.1, 3)], axis=-1)
+    t = np.linspace(0.0, 0.8, 41)            # before the random design falls over
+    runs = {}
+    for threads in ("1", "3"):
+        monkeypatch.setenv("BIKEGEN_NUM_THREADS", threads)
+        runs[threads] = wnl.simulate_many(p, q0, ui, t, torques=T)
+    batch = runs["1"]
+    assert batch.q.shape == (2, 3, 41, 8) and batch.status.shape == (2, 3)
+    assert not batch.status.any() and (batch.stats["rows"] == 41).all()
+    for name in ("q", "u"):
+        assert np.array_equal(getattr(runs["1"], name), getattr(runs["3"], name))
+    for i in range(2):
+        for j in range(3):
+            one = wnl.simulate(bikes[i], q0[i, j], ui[j], t, torques=T[j])
+            assert np.array_equal(batch.q[i, j], one.q) and np.array_equal(batch.u[i, j], one.u)
+            assert batch.stats["evaluations"][i, j] == one.stats["evaluations"]
+
+
+@pytest.mark.skipif(wnl.backend() != "c", reason="simulate_many is C only")
+def test_simulate_many_reports_failed_trajectories():
+    """A trajectory that cannot finish (max_steps) is marked, its later rows are NaN, the
+    others are untouched; by default the first failure is raised after all have run."""
+    t = np.linspace(0.0, 1.0, 11)
+    q0 = np.zeros((2, 8))
+    ui = np.array([[0.0, -5.0 / 0.3, 0.0], [3.0, -5.0 / 0.3, 0.0]])     # a calm and a wild start
+    calm = wnl.simulate(BENCH, q0[0], ui[0], t, max_steps=40)
+    with pytest.raises(nonlinear.KernelError) as wild:
+        wnl.simulate(BENCH, q0[1], ui[1], t, max_steps=40)
+    rows = len(wild.value.trajectory.t)
+    batch = wnl.simulate_many(BENCH, q0, ui, t, max_steps=40, on_error="nan")
+    assert batch.status[0] == 0 and batch.status[1] == 9
+    assert np.array_equal(batch.q[0], calm.q)
+    assert batch.stats["rows"][1] == rows
+    assert np.array_equal(batch.q[1, :rows], wild.value.trajectory.q)
+    assert np.isnan(batch.q[1, rows:]).all() and np.isnan(batch.u[1, rows:]).all()
+    with pytest.raises(nonlinear.KernelError, match=r"trajectory \(1,\) \(1 of 2 failed\)") as e:
+        wnl.simulate_many(BENCH, q0, ui, t, max_steps=40)
+    assert np.array_equal(e.value.batch.status, batch.status)
+    with pytest.raises(ValueError, match="on_error"):
+        wnl.simulate_many(BENCH, q0, ui, t, on_error="ignore")
+    with pytest.raises(TypeError, match="constant torques"):
+        wnl.simulate_many(BENCH, q0, ui, t, torques=lambda t, q, u: np.zeros(3))
+    with pytest.raises(ValueError, match="q0"):
+        wnl.simulate_many(BENCH, np.zeros((2, 7)), ui, t)
