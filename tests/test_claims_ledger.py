@@ -66,3 +66,23 @@ def test_markdown_lists_every_claim():
     md = (ROOT / "generated" / "CLAIMS.md").read_text()
     for claim in LEDGER:
         assert f"`{claim['id']}`" in md
+
+
+def test_notes_print_no_round_off_digits():
+    """generated/ must not depend on the CPU: a note states round-off as a bound, never its
+    digits (3.2e-15 on one machine is 1.3e-15 on another), and never a rounded ``-0.000``."""
+    import re
+    for claim in LEDGER:
+        for m in re.finditer(r"(\d\.\d+)e-(\d+)", claim["note"]):
+            assert int(m.group(2)) < 11, (claim["id"], m.group(0))
+        assert not re.search(r"-0\.0+(?![0-9])", claim["note"]), claim["id"]
+
+
+def test_ledger_number_formats():
+    from derive.claims import fixed, fixed_complex, small
+    assert small(0.0, 1e-12) == "0"
+    assert small(3.2e-15, 1e-12) == small(1.3e-15, 1e-12) == "< 1e-12"
+    assert small(2.5e-9, 1e-12) == "2.5e-09"
+    assert fixed(-0.0004, 3) == "0.000" and fixed(-0.0006, 3) == "-0.001"
+    assert fixed_complex(complex(-4e-12, -3e-13)) == "0.000+0.000j"
+    assert fixed_complex(complex(-4.5621, -8.2071)) == "-4.562-8.207j"

@@ -47,6 +47,31 @@ class Claim:
         return dataclasses.asdict(self)
 
 
+def small(x, floor):
+    """A non-negative error ``x`` as the ledger prints it: ``0`` when exactly zero, ``< floor``
+    when below ``floor`` (round-off, whose digits differ between CPUs and BLAS builds and would
+    make ``generated/`` depend on the machine), else one significant digit and a half."""
+    x = float(x)
+    if x == 0.0:
+        return "0"
+    if x < floor:
+        return f"< {floor:.0e}"
+    return f"{x:.1e}"
+
+
+def fixed(x, digits):
+    """``x`` to ``digits`` decimals, with no ``-0.000`` (the sign of a rounded zero is
+    round-off)."""
+    text = f"{float(x):.{digits}f}"
+    return text.lstrip("-") if float(text) == 0.0 else text
+
+
+def fixed_complex(z, digits=3):
+    """A complex number as ``re+imj`` with :func:`fixed` parts."""
+    im = fixed(z.imag, digits)
+    return f"{fixed(z.real, digits)}{'' if im.startswith('-') else '+'}{im}j"
+
+
 def collect():
     """All claims of all documents, in ledger order; ids must be unique."""
     out = []

@@ -22,7 +22,7 @@ import sympy as sp
 
 from .. import plant as P
 from ..references import chidzonga_eitelberg as R
-from . import Claim
+from . import Claim, fixed_complex
 
 SOURCE = "Chidzonga & Eitelberg, Controlling velocity and steering for bicycle stabilization"
 T = "tests/test_claims_paper.py::"
@@ -739,7 +739,7 @@ def claims():
         test="test_sec4_closed_loop_poles",
         note="Closed-loop poles on the model's linearization at v_re = 0, phi_e = pi/4 "
              "(python-control, tau2 = 0.05 s): " +
-             ", ".join(f"{z.real:.3f}{z.imag:+.3f}j" for z in poles) +
+             ", ".join(fixed_complex(z) for z in poles) +
              ". Stable in the input-output sense the paper uses; internally one eigenvalue is "
              "exactly 0: the integrator of G_2theta cancels the zero of P_2theta at s = 0, so "
              "theta' - b2 v_r - a1 int(theta) is conserved by the linear loop.")

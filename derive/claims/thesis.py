@@ -16,7 +16,7 @@ import sympy as sp
 from .. import charpoly, hand, identities, linearize, whipple
 from .. import parameters as par
 from ..references import pozza2009 as pz
-from . import Claim
+from . import Claim, small
 
 SOURCE = "Pozza (2009), Dinamica della bicicletta, tesi di laurea, Universita di Padova"
 TESTS = "tests/test_claims_thesis.py::"
@@ -394,8 +394,9 @@ def chapter2():
     f_indep_xy = all(ig[k][1].max() < 1e-9 * ig["scale_u"] for k in ((0, 1), (7,), (5,)))
     ig_note = (f"Nonlinear model (derive.whipple, benchmark) at the state (q4, q7, u4, u6, u7) = "
                f"{STATE}: shifting X_r, Y_r (q2, q1) changes the reduced accelerations by "
-               f"{ig[(0, 1)][0]:.1e}, the heading theta_r (-q3) by {ig[(2,)][0]:.1e}, phi_f (q8) by "
-               f"{ig[(7,)][0]:.1e}, the rear wheel angle (q6) by {ig[(5,)][0]:.1e} (accelerations of "
+               f"{small(ig[(0, 1)][0], 1e-12)}, the heading theta_r (-q3) by "
+               f"{small(ig[(2,)][0], 1e-12)}, phi_f (q8) by {small(ig[(7,)][0], 1e-12)}, the rear "
+               f"wheel angle (q6) by {small(ig[(5,)][0], 1e-12)} (accelerations of "
                f"order {ig['scale_acc']:.2g}; tolerance 1e-9 relative).")
     facts = _nonlinear_facts()
     tol = NONLINEAR_TOL
@@ -404,9 +405,10 @@ def chapter2():
     g2_phidot = all(f["g2_phidot"] < tol * f["scale"] for f in facts)
     g2_match = all(f["g2_z_error"] < tol and f["g2_zdot_error"] < tol for f in facts)
     numbers = "; ".join(
-        f"v = {f['speed']:g}: |g| = {f['g_steady']:.1e}, max |dg1| = {f['g1_derivatives']:.1e}, "
-        f"max |dg2/dphidot_r| = {f['g2_phidot']:.1e}, rel. error of dg2/dz, dg2/dzdot vs "
-        f"-M^-1 K, -M^-1 C: {max(f['g2_z_error'], f['g2_zdot_error']):.1e}" for f in facts)
+        f"v = {f['speed']:g}: |g| = {small(f['g_steady'], 1e-12)}, max |dg1| = "
+        f"{small(f['g1_derivatives'], 1e-12)}, max |dg2/dphidot_r| = {small(f['g2_phidot'], 1e-12)}, "
+        f"rel. error of dg2/dz, dg2/dzdot vs -M^-1 K, -M^-1 C: "
+        f"{small(max(f['g2_z_error'], f['g2_zdot_error']), 1e-10)}" for f in facts)
     out = []
     f_verdict = "wrong" if (f_xy_depend_on_theta and f_rest_indep and f_indep_xy) else \
         ("holds" if not f_xy_depend_on_theta else "wrong")
@@ -425,7 +427,7 @@ def chapter2():
              "phidot_r cos(theta_r), which depend on theta_r, a coordinate of y (the symmetry is SE(2), "
              "not a translation in theta_r, X_r, Y_r). On derive.whipple: turning the heading by "
              f"0.9 rad changes the contact-point rates by {du_yaw[0]:.3g}, {du_yaw[1]:.3g} m/s, the yaw "
-             f"and front wheel rates by {max(du_yaw[2], du_yaw[7]):.1e}; shifting X_r, Y_r, phi_f "
+             f"and front wheel rates by {small(max(du_yaw[2], du_yaw[7]), 1e-12)}; shifting X_r, Y_r, phi_f "
              "changes no rate. So y(t) = y(0) + int f ds holds for theta_r and phi_f only; X_r, Y_r "
              "follow once theta_r(t) is known. Nothing in the linear analysis depends on it."))
     out.append(_claim(
