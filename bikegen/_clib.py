@@ -28,10 +28,13 @@ _LIB = None
 _TRIED = False
 _WHY = None
 
-_d = ctypes.POINTER(ctypes.c_double)
+# Arrays are passed to the kernels as addresses (:func:`address`), declared ``c_void_p``: a
+# ctypes pointer object (``arr.ctypes.data_as``) costs about 3 us to build, an address 0.5 us.
+# The caller keeps every array it passes alive for the duration of the call.
+_d = ctypes.c_void_p
 _i64 = ctypes.c_int64
-_pi64 = ctypes.POINTER(ctypes.c_int64)
-_u8 = ctypes.POINTER(ctypes.c_ubyte)
+_pi64 = ctypes.c_void_p
+_u8 = ctypes.c_void_p
 
 
 def library_path():
@@ -144,11 +147,6 @@ class Kernels:
 def why_not():
     """Why the compiled kernels are not in use (None when they are)."""
     return None if load() is not None else _WHY
-
-
-def ptr(arr, kind=_d):
-    """ctypes pointer to a contiguous numpy array."""
-    return arr.ctypes.data_as(kind)
 
 
 def address(arr):

@@ -68,7 +68,7 @@ class LinearModel:
         n = P.table.shape[0]
         if backend == "c":
             out = np.empty((n, width))
-            self.kernels.check(self._c(name)(n, _clib.ptr(P.table), _clib.ptr(out)), name)
+            self.kernels.check(self._c(name)(n, _clib.address(P.table), _clib.address(out)), name)
             return out
         cols = numpy_kernel(*self._numpy_columns(P))
         return np.stack([np.broadcast_to(c, (n,)) for c in cols], axis=-1)
@@ -119,23 +119,31 @@ class LinearModel:
         speed = np.ascontiguousarray(np.broadcast_to(v, shape).flat[start:stop], dtype=np.float64)
         return design, speed
 
+    def _coefficient_address(self, P):
+        """Address of P's (read-only, cached) C coefficient table, cached beside it (reading
+        the address of a read-only array costs more than the single-call kernel itself)."""
+        key = ("coefficients-address", "c")
+        addr = P._cache.get(key)
+        if addr is None:
+            addr = P._cache[key] = self.coefficient_table(P, "c").ctypes.data
+        return addr
+
     def _one_point(self, kind, P, v, backend):
         """One design at one speed (a float) through the C grid kernel: the single-call path,
         without the broadcasting and chunking machinery of :meth:`_per_point`."""
         if not math.isfinite(v):
             raise ValueError(f"parameter 'v': value is {v} (must be finite)")
-        coef = self.coefficient_table(P, "c")
+        coef = self._coefficient_address(P)
         speed = np.array([v])
         if kind == "is_stable":
             out = np.empty(1, dtype=np.uint8)
-            pointer = _clib._u8
+        elif kind == "eigenvalues":
+            out = np.empty(4, dtype=np.complex128)
         else:
-            out = np.empty(4 if kind == "eigenvalues" else 5,
-                           dtype=np.complex128 if kind == "eigenvalues" else np.float64)
-            pointer = _clib._d
-        rc = self._c(kind + "_grid")(1, _clib.ptr(coef), 1, _clib.ptr(speed), 0, 1,
-                                     _clib.ptr(out, pointer))
-        self.kernels.check(rc, kind)
+            out = np.empty(5)
+        rc = self._c(kind + "_grid")(1, coef, 1, _clib.address(speed), 0, 1, _clib.address(out))
+        if rc:
+            self.kernels.check(rc, kind)
         return out.view(bool).reshape(()) if kind == "is_stable" else out
 
     def _per_point(self, kind, p, v, backend, out=None):
@@ -167,19 +175,19 @@ class LinearModel:
         nd = coef.shape[0]
 
         if backend == "c":
-            pointer = _clib._u8 if kind == "is_stable" else _clib._d
+            coef_at = self._coefficient_address(P)
             raw = out.view(np.uint8 if kind == "is_stable" else np.float64).reshape(total, -1)
 
             def work(start, stop):
                 dst = raw[start:stop]
                 if grid:
-                    rc = self._c(kind + "_grid")(nd, _clib.ptr(coef), vflat.size, _clib.ptr(vflat),
-                                                 start, stop - start, _clib.ptr(dst, pointer))
+                    rc = self._c(kind + "_grid")(nd, coef_at, vflat.size, _clib.address(vflat),
+                                                 start, stop - start, _clib.address(dst))
                 else:
                     design, speed = self._points(P, v, shape, grid, start, stop, vflat)
-                    rc = self._c(kind)(stop - start, nd, _clib.ptr(coef),
-                                       _clib.ptr(design, _clib._pi64), _clib.ptr(speed),
-                                       _clib.ptr(dst, pointer))
+                    rc = self._c(kind)(stop - start, nd, coef_at,
+                                       _clib.address(design), _clib.address(speed),
+                                       _clib.address(dst))
                 self.kernels.check(rc, kind)
         else:
             def work(start, stop):
@@ -239,7 +247,8 @@ class LinearModel:
         if backend == "c":
             weave = np.empty((n, 2))
             capsize = np.empty(n)
-            rc = self._c("boundaries")(n, _clib.ptr(coef), _clib.ptr(weave), _clib.ptr(capsize))
+            rc = self._c("boundaries")(n, self._coefficient_address(P), _clib.address(weave),
+                                       _clib.address(capsize))
             self.kernels.check(rc, "boundaries")
         else:
             weave, capsize = boundary_speeds(coef)

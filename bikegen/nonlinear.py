@@ -224,9 +224,15 @@ class NonlinearModel:
         outs = [np.empty(n if w is None else (n, w)) for w in widths]
         fn = self._c(name)
         if n < 2 * BATCH_MIN_CHUNK:                     # one call, no slicing
-            extra = () if tt is None else (tt.shape[0], _p(tt))
-            self._check(fn(n, *(_p(r) for r in rows), pt.shape[0], _p(pt), *extra,
-                           *(_p(o) for o in outs)), name)
+            args = [n]
+            args += [_p(r) for r in rows]
+            args += [pt.shape[0], _p(pt)]
+            if tt is not None:                          # no torque rows: NULL
+                args += [tt.shape[0], _p(tt) if tt.shape[0] else None]
+            args += [_p(o) for o in outs]
+            rc = fn(*args)
+            if rc:
+                self._check(rc, name)
             return outs
 
         def work(start, stop):
@@ -235,7 +241,7 @@ class NonlinearModel:
             args += [p.shape[0], _p(p)]
             if tt is not None:
                 t = tt if tt.shape[0] <= 1 else tt[start:stop]
-                args += [t.shape[0], _p(t)]
+                args += [t.shape[0], _p(t) if t.shape[0] else None]
             args += [_p(o[start:stop]) for o in outs]
             self._check(fn(*args), name)
 

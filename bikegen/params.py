@@ -122,6 +122,10 @@ def _name_set(names):
     return known
 
 
+#: Types of a design of plain numbers (bool, a subclass of int, is not one of them).
+_PLAIN = frozenset((float, int))
+
+
 def validate(p, names, checks=None):
     """Validate mapping ``p`` against ``names``; return :class:`Parameters`.
 
@@ -134,8 +138,10 @@ def validate(p, names, checks=None):
     if not hasattr(p, "keys"):
         raise TypeError(f"parameters must be a mapping of name -> value, got {type(p).__name__}")
     names = names if type(names) is tuple else tuple(names)
-    known = _name_set(names)
-    unknown = [k for k in p.keys() if k not in known]
+    missing = [n for n in names if n not in p]
+    # with every name present, p has other keys only when it has more of them
+    unknown = [] if len(p) == len(names) and not missing else \
+        [k for k in p.keys() if k not in _name_set(names)]
     if unknown:
         hints = []
         for k in unknown:
@@ -144,10 +150,13 @@ def validate(p, names, checks=None):
                      else difflib.get_close_matches(str(k), names, n=1))
             hints.append(f"{k!r}" + (f" (did you mean {close[0]!r}?)" if close else ""))
         raise ValueError("unknown parameter name(s): " + ", ".join(hints))
-    missing = [n for n in names if n not in p]
     if missing:
         raise ValueError("missing parameter(s): " + ", ".join(missing))
-    scalars = [_scalar(n, p[n]) for n in names]
+    values = [p[n] for n in names]
+    if set(map(type, values)) <= _PLAIN and math.isfinite(sum(values)):
+        scalars = [float(x) for x in values]    # plain floats and ints, all finite
+    else:
+        scalars = [_scalar(n, x) for n, x in zip(names, values)]
     if None not in scalars:
         # one design of plain numbers (the common single-call case): checks on floats
         arrays = dict(zip(names, scalars))
@@ -173,8 +182,26 @@ def check_positive(arrays, names, strict=True):
     ``strict`` is false), and the index of the offending element for arrays."""
     for n in names:
         a = arrays[n]
+        if type(a) is float:
+            if a > 0 or (not strict and a == 0):
+                continue
         mask = (a <= 0) if strict else (a < 0)     # a float or an array
         _first_bad(n, a, mask, "must be positive" if strict else "must not be negative")
+
+
+def check_magnitude_below(arrays, name, limit, message):
+    """Raise ValueError(``message``) unless |value| < ``limit`` everywhere."""
+    a = arrays[name]
+    if type(a) is float:
+        ok = abs(a) < limit
+    else:
+        ok = bool((np.abs(a) < limit).all())
+    if not ok:
+        raise ValueError(message)
+
+
+def _inertia_label(body, ixx, iyy, izz, ixz):
+    return f"{body} inertia ({ixx}, {iyy}, {izz}" + (f", {ixz})" if ixz else ")")
 
 
 def check_inertia(arrays, body, ixx, iyy, izz, ixz=None, strict=True):
@@ -182,10 +209,11 @@ def check_inertia(arrays, body, ixx, iyy, izz, ixz=None, strict=True):
     moments; small violations of the inequality (measured data) warn, larger ones raise."""
     a_xx, a_yy, a_zz = arrays[ixx], arrays[iyy], arrays[izz]
     a_xz = arrays[ixz] if ixz is not None else 0.0
-    label = f"{body} inertia ({ixx}, {iyy}, {izz}" + (f", {ixz})" if ixz else ")")
-    if all(type(x) is float for x in (a_xx, a_yy, a_zz, a_xz)):
-        _check_inertia_scalar(label, a_xx, a_yy, a_zz, a_xz, strict)
+    if type(a_xx) is float and type(a_yy) is float and type(a_zz) is float \
+            and type(a_xz) is float:
+        _check_inertia_scalar((body, ixx, iyy, izz, ixz), a_xx, a_yy, a_zz, a_xz, strict)
         return
+    label = _inertia_label(body, ixx, iyy, izz, ixz)
     a_xx, a_yy, a_zz, a_xz = np.broadcast_arrays(a_xx, a_yy, a_zz, a_xz)
     mean = 0.5 * (a_xx + a_zz)
     rad = np.hypot(0.5 * (a_xx - a_zz), a_xz)
@@ -215,22 +243,25 @@ def check_inertia(arrays, body, ixx, iyy, izz, ixz=None, strict=True):
 
 
 def _check_inertia_scalar(label, a_xx, a_yy, a_zz, a_xz, strict):
-    """:func:`check_inertia` for one design of floats (same checks, same messages)."""
+    """:func:`check_inertia` for one design of floats (same checks, same messages); ``label``
+    is the argument tuple of :func:`_inertia_label`, formatted only for a message."""
     mean = 0.5 * (a_xx + a_zz)
     rad = math.hypot(0.5 * (a_xx - a_zz), a_xz)
     p1, p2, p3 = mean + rad, mean - rad, a_yy
-    bad = min(p1, p2, p3) <= 0 if strict else min(p1, p2, p3) < 0
-    if bad:
+    if (p2 <= 0 or p3 <= 0) if strict else (p2 < 0 or p3 < 0):    # p1 >= p2
         problem = "is not positive definite" if strict else "has a negative principal moment"
-        raise ValueError(f"{label} {problem}: principal moments {p1:.6g}, {p2:.6g}, {p3:.6g}")
-    scale = max(p1, p2, p3)
-    excess = max(p1 - p2 - p3, p2 - p1 - p3, p3 - p1 - p2)
-    if excess > 1e-12 * scale:
-        msg = (f"{label} breaks the triangle inequality of principal moments by "
-               f"{excess / scale:.2%} of the largest moment")
-        if excess > TRIANGLE_TOLERANCE * scale:
-            raise ValueError(msg)
-        _warn_caller(msg)
+        raise ValueError(f"{_inertia_label(*label)} {problem}: principal moments {p1:.6g}, "
+                         f"{p2:.6g}, {p3:.6g}")
+    # p1 >= p2 >= 0 and p3 >= 0, so p2 - p1 - p3 <= 0 and only two excesses can be positive
+    excess = max(p1 - p2 - p3, p3 - p1 - p2)
+    if excess > 0.0:
+        scale = max(p1, p3)
+        if excess > 1e-12 * scale:
+            msg = (f"{_inertia_label(*label)} breaks the triangle inequality of principal "
+                   f"moments by {excess / scale:.2%} of the largest moment")
+            if excess > TRIANGLE_TOLERANCE * scale:
+                raise ValueError(msg)
+            _warn_caller(msg)
 
 
 _LINE = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*=\s*(\S+?)\s*(?:\+/-\s*(\S+))?\s*$")

@@ -132,6 +132,12 @@ class PlantModel:
         if backend == "c":
             outs = [np.empty((n, w)) for w in widths]
             fn = self._c(name)
+            if n == 1:                                  # one state (a control loop): one call
+                rc = fn(1, _address(X), _address(U), 1, _address(T), *extra,
+                        *[_address(o) for o in outs])
+                if rc:
+                    self._check(rc, name)
+                return outs
 
             def work(start, stop):
                 p = T if T.shape[0] == 1 else T[start:stop]
@@ -162,7 +168,10 @@ class PlantModel:
 
     def rk4_step(self, x, u, p, dt, backend=None):
         backend = self.backend(backend)
-        dt = float(_params.as_speeds(dt, "dt"))
+        if type(dt) is float:                           # the common case, checked on floats
+            dt = _params._scalar("dt", dt)
+        else:
+            dt = float(_params.as_speeds(dt, "dt"))
         if not dt > 0:
             raise ValueError(f"'dt': the step must be positive, got {dt!r}")
         X, U, T, shape = self._prepare(x, u, p)

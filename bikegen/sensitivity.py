@@ -63,7 +63,7 @@ def jacobian_table(P, backend):
     nc = len(COEFFICIENTS)
     if backend == "c":
         out = np.empty((n, nc * k))
-        KERNELS.check(_c("jacobian")(n, _clib.ptr(P.table), _clib.ptr(out)),
+        KERNELS.check(_c("jacobian")(n, _clib.address(P.table), _clib.address(out)),
                       "sensitivity jacobian")
     else:
         from generated import whipple_sensitivity as gen
@@ -141,8 +141,9 @@ def sensitivities(p, backend=None):
     if backend == "c":
         dweave = np.empty((n, 2, k))
         dcap = np.empty((n, k))
-        KERNELS.check(_c("boundaries")(n, _clib.ptr(coef), _clib.ptr(jac), _clib.ptr(weave),
-                                       _clib.ptr(capsize), _clib.ptr(dweave), _clib.ptr(dcap)),
+        at = _clib.address
+        KERNELS.check(_c("boundaries")(n, coef.ctypes.data, at(jac), at(weave), at(capsize),
+                                       at(dweave), at(dcap)),
                       "sensitivity boundaries")
     else:
         dweave, dcap = boundary_gradients(coef, jac, weave, capsize)
@@ -212,9 +213,9 @@ def eigenvalue_sensitivities(p, v, backend=None):
         if backend == "c":
             e = np.ascontiguousarray(eig[start:stop]).view(np.float64)
             dst = out[start:stop].view(np.float64)
-            KERNELS.check(_c("eigenvalues")(stop - start, nd, _clib.ptr(coef), _clib.ptr(jac),
-                                            _clib.ptr(design, _clib._pi64), _clib.ptr(speed),
-                                            _clib.ptr(e), _clib.ptr(dst)),
+            at = _clib.address
+            KERNELS.check(_c("eigenvalues")(stop - start, nd, coef.ctypes.data, at(jac),
+                                            at(design), at(speed), at(e), at(dst)),
                           "sensitivity eigenvalues")
         else:
             out[start:stop] = _eigen_gradients_numpy(coef[design], jac[design], speed,

@@ -1223,9 +1223,8 @@ def _checks(a):
     # bicycle or the two-mass skate); frames must have mass; lengths must be positive.
     _params.check_positive(a, ("w", "rR", "rF", "mB", "mH"))
     _params.check_positive(a, ("g", "mR", "mF", "IRxx", "IRyy", "IFxx", "IFyy"), strict=False)
-    lam = a["lam"]
-    if (np.abs(lam) >= np.pi / 2).any():
-        raise ValueError("parameter 'lam': steer axis tilt must lie in (-pi/2, pi/2) rad")
+    _params.check_magnitude_below(a, "lam", np.pi / 2,
+                                  "parameter 'lam': steer axis tilt must lie in (-pi/2, pi/2) rad")
     _params.check_inertia(a, "rear wheel", "IRxx", "IRyy", "IRxx", strict=False)
     _params.check_inertia(a, "front wheel", "IFxx", "IFyy", "IFxx", strict=False)
     # Frames may be point masses (zero inertia, as in the two-mass skate): positive

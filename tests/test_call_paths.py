@@ -79,6 +79,12 @@ def _bad_sets():
         "triangle inequality far off": dict(b, IByy=100.0),
         "steer axis tilt": dict(b, lam=2.0),
         "numpy scalar types": dict(b, mB=np.float32(-1.0), w=np.int64(1)),
+        "steer axis tilt at pi/2": dict(b, lam=math.pi / 2),
+        "steer axis tilt below -pi/2": dict(b, lam=-2.0),
+        "an extra name": dict(b, mBB=85.0),
+        "a misspelt name": {("mb" if k == "mB" else k): v for k, v in b.items()},
+        "nan beside an int": dict(b, w=1, rF=math.nan),
+        "-inf beside +inf": dict(b, IHxz=math.inf, IBxz=-math.inf),
     }
     return cases
 
@@ -93,6 +99,37 @@ def test_scalar_validation_errors_read_as_array_errors(case):
     assert type(fast.value) is type(general.value)
     assert str(fast.value) == str(general.value)
     assert "np.float" not in str(fast.value)        # plain numbers in messages
+
+
+def test_scalar_validation_of_plain_numbers():
+    """ints become floats, finite values whose sum overflows are accepted, bool is refused
+    (the fast path screens types and finiteness at once)."""
+    from bikegen import params
+    names = ("a", "b", "c")
+    for p in ({"a": 1, "b": 2.5, "c": -3}, {"a": 1e308, "b": 1e308, "c": -1e308},
+              {"a": np.float32(0.5), "b": 2, "c": np.int64(7)}):
+        fast = params.validate(p, names)
+        general = params.validate({k: np.array(v) for k, v in p.items()}, names)
+        assert fast.shape == () and fast.table.dtype == np.float64
+        assert np.array_equal(fast.table, general.table)
+        assert fast.table.tolist() == [[float(p[n]) for n in names]]
+    with pytest.raises(TypeError, match="parameter 'b'"):
+        params.validate({"a": 1.0, "b": True, "c": 1.0}, names)
+    with pytest.raises(ValueError, match=r"parameter 'c': value is nan \(must be finite\)"):
+        params.validate({"a": 1.0, "b": 2.0, "c": math.nan}, names)
+
+
+def test_plant_step_length_errors_read_the_same_on_both_paths():
+    from generated import plant
+    P = plant.parameters(plant.nominal_parameters())
+    x, u = np.array([0.05, 0.0, 0.2, 0.5]), np.array([0.1, -0.2])
+    assert np.array_equal(plant.rk4_step(x, u, P, 0.01), plant.rk4_step(x, u, P, np.array(0.01)))
+    for bad in (math.nan, math.inf, -0.01, 0.0):
+        with pytest.raises(ValueError) as fast:
+            plant.rk4_step(x, u, P, bad)
+        with pytest.raises(ValueError) as general:
+            plant.rk4_step(x, u, P, np.array(bad))
+        assert "'dt'" in str(fast.value) and str(fast.value) == str(general.value)
 
 
 def test_non_scalars_still_take_the_array_path():

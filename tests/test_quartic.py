@@ -5,7 +5,6 @@ d1 = a3, e0 = a4 at v = 1).
 Ordinary points (roots at least 5 % apart relative to the largest): relative error <= 1e-12.
 Near-multiple roots: backward error |p(z)| / sum |a_i| |z|^i <= 1e-13."""
 
-import ctypes
 
 import numpy as np
 import pytest
@@ -25,8 +24,8 @@ def c_roots(a):
     v = np.ones(n)
     out = np.empty((n, 4), dtype=complex)
     eigenvalues = whipple._MODEL.kernels.function("eigenvalues")
-    rc = eigenvalues(n, n, _clib.ptr(coef), _clib.ptr(design, _clib._pi64), _clib.ptr(v),
-                     out.view(np.float64).ctypes.data_as(ctypes.POINTER(ctypes.c_double)))
+    rc = eigenvalues(n, n, _clib.address(coef), _clib.address(design), _clib.address(v),
+                     _clib.address(out))
     assert rc == 0
     return out
 

@@ -2,7 +2,6 @@
 calls."""
 
 import concurrent.futures
-import ctypes
 import random
 
 import numpy as np
@@ -136,19 +135,19 @@ def test_c_entry_points_return_error_codes():
     assert kernels.available()
     p = whipple.parameters(whipple.benchmark_parameters()).table
     out = np.empty(16)
-    null = ctypes.POINTER(ctypes.c_double)()
-    assert kernels.function("canonical")(1, null, _clib.ptr(out)) == 1
-    assert kernels.function("canonical")(-3, _clib.ptr(p), _clib.ptr(out)) == 2
+    null = None                       # NULL
+    assert kernels.function("canonical")(1, null, _clib.address(out)) == 1
+    assert kernels.function("canonical")(-3, _clib.address(p), _clib.address(out)) == 2
     bad = p.copy()
     bad[0, 5] = np.nan
-    assert kernels.function("canonical")(1, _clib.ptr(bad), _clib.ptr(out)) == 3
+    assert kernels.function("canonical")(1, _clib.address(bad), _clib.address(out)) == 3
     coef = np.empty(11)
     massless = p.copy()                     # no mass, no inertia: M = 0, det M = 0
     for k, name in enumerate(whipple.PARAMETERS):
         if name.startswith(("m", "I")):
             massless[0, k] = 0.0
-    assert kernels.function("coefficients")(1, _clib.ptr(massless), _clib.ptr(coef)) == 4
-    assert kernels.function("canonical")(1, _clib.ptr(p), _clib.ptr(out)) == 0
+    assert kernels.function("coefficients")(1, _clib.address(massless), _clib.address(coef)) == 4
+    assert kernels.function("canonical")(1, _clib.address(p), _clib.address(out)) == 0
     M, *_ = whipple.canonical(whipple.benchmark_parameters())
     assert out[0] == M[0, 0]
 
