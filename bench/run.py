@@ -194,15 +194,16 @@ def _cpu_time():
 
 
 def multicore(table, P, v, eig_buf, ok_buf, quick):
-    """1 thread against all CPUs on the same sweep, measured in interleaved pairs (so that a
-    noisy spell of the host hits both), with the CPU time the threads got, and the machine's
-    own ceiling for this kernel in the same run: two independent single-thread processes at
-    once (no shared pool, no shared memory)."""
+    """1 thread against all CPUs on the same sweep, measured in interleaved rounds (so that a
+    noisy spell of the host hits both), with the CPU time the threads got, and in the same
+    rounds the machine's own ceiling for this kernel: as many independent single-thread
+    processes at once as there are CPUs, against one of them alone (no shared pool, no shared
+    memory)."""
     from generated import whipple
     npts = P.table.shape[0] * v.size
     ncpu = os.cpu_count() or 1
     group = f"multi-core: whipple.eigenvalues, {npts} points"
-    pairs = 5 if quick else 21
+    rounds = 5 if quick else 21
     one, many, util = [], [], []
     for threads in ("1", str(ncpu)):                      # warm both (pool, caches)
         os.environ["BIKEGEN_NUM_THREADS"] = threads
@@ -213,25 +214,44 @@ def multicore(table, P, v, eig_buf, ok_buf, quick):
     rows = max(1, P.table.shape[0] // 5)
     P_wake = whipple.parameters({name: P[name][:rows] for name in whipple.PARAMETERS})
     wake_buf = np.empty((rows, v.size, 4), dtype=complex)
-    for _ in range(pairs):
-        for threads, bucket in (("1", one), (str(ncpu), many)):
-            os.environ["BIKEGEN_NUM_THREADS"] = threads
-            if bucket is many:
-                whipple.eigenvalues(P_wake, v, out=wake_buf)
-            c0, t0 = _cpu_time(), time.perf_counter()
-            whipple.eigenvalues(P, v, out=eig_buf)
-            dt = time.perf_counter() - t0
-            bucket.append(dt)
-            if bucket is many:
-                util.append((_cpu_time() - c0) / dt)
+    workers = _Workers(ncpu, P.table.shape[0]) if ncpu > 1 else None
+    alone, together = [], []
+    try:
+        for _ in range(rounds):
+            for threads, bucket in (("1", one), (str(ncpu), many)):
+                os.environ["BIKEGEN_NUM_THREADS"] = threads
+                if bucket is many:
+                    whipple.eigenvalues(P_wake, v, out=wake_buf)
+                c0, t0 = _cpu_time(), time.perf_counter()
+                whipple.eigenvalues(P, v, out=eig_buf)
+                dt = time.perf_counter() - t0
+                bucket.append(dt)
+                if bucket is many:
+                    util.append((_cpu_time() - c0) / dt)
+            if workers is not None and workers.error is None:
+                a = workers.sweep(1)
+                workers.sweep(ncpu)         # wakes the other CPUs, as the untimed call above
+                b = workers.sweep(ncpu)
+                if a is not None and b is not None:
+                    alone.append(a)
+                    together.append(b)
+    finally:
+        if workers is not None:
+            workers.close()
+    os.environ["BIKEGEN_NUM_THREADS"] = "1"
     stats = lambda xs: (statistics.median(xs), min(xs), max(xs))   # noqa: E731
     t1 = table.add(group, "eigenvalues, BIKEGEN_NUM_THREADS=1, out= reused", "per point",
                    stats(one), npts)
     # the goal is judged on the best times: on a shared host a neighbour's burst slows a
     # two-thread run more than a one-thread run, which the medians mix in; the host's own
-    # ceiling for this kernel, measured right after, is printed beside it
+    # ceiling over the same rounds is printed beside it
     best = min(one) / min(many)
-    ceiling = _process_ceiling(ncpu, 3 if quick else 8)
+    if workers is None:
+        ceiling = "not measured (1 CPU)"
+    elif workers.error is not None or not together:
+        ceiling = f"not measured ({workers.error})"
+    else:
+        ceiling = ncpu * min(alone) / min(together)
     table.add(group, f"eigenvalues, BIKEGEN_NUM_THREADS={ncpu}, out= reused", "per point",
               stats(many), npts, ref=t1,
               goal=("best-ratio", 1.8, best, ceiling) if ncpu == 2 and not quick else None)
@@ -248,13 +268,20 @@ def multicore(table, P, v, eig_buf, ok_buf, quick):
               timeit(lambda: whipple.is_stable(P, v, out=ok_buf), repeat=5), npts, ref=t1s)
     os.environ["BIKEGEN_NUM_THREADS"] = "1"
     paired = statistics.median(a / b for a, b in zip(one, many))
-    table.note(f"multi-core, {pairs} interleaved pairs of 1 and {ncpu} threads: median of the "
-               f"paired ratios {paired:.2f}x, ratio of the best times {min(one) / min(many):.2f}x; "
-               f"CPU time / wall time of the {ncpu}-thread runs: median "
-               f"{statistics.median(util):.2f} (ideal {ncpu}); the machine's own ceiling for "
-               f"this kernel in this run ({ncpu} independent single-thread processes at once "
-               f"vs one alone): "
-               + (f"{ceiling:.2f}x" if isinstance(ceiling, float) else ceiling))
+    text = (f"multi-core, {rounds} interleaved rounds of 1 and {ncpu} threads: median of the "
+            f"paired ratios {paired:.2f}x, ratio of the best times {best:.2f}x; CPU time / wall "
+            f"time of the {ncpu}-thread runs: median {statistics.median(util):.2f} (ideal "
+            f"{ncpu}); the machine's own ceiling for this kernel in the same rounds ({ncpu} "
+            f"independent single-thread processes at once vs one alone, best times): ")
+    if isinstance(ceiling, float):
+        host = [ncpu * a / b for a, b in zip(alone, together)]
+        share = statistics.median((a / b) / h for a, b, h in zip(one, many, host))
+        text += (f"{ceiling:.2f}x (per round: median {statistics.median(host):.2f}x, "
+                 f"{min(host):.2f}x to {max(host):.2f}x); per round, the threads reached a "
+                 f"median {share:.0%} of that round's ceiling")
+    else:
+        text += ceiling
+    table.note(text)
 
 
 _WORKER = """
@@ -269,35 +296,50 @@ P = whipple.parameters(stack([random_bicycle(rng) for _ in range({n})], ({n}, 1)
 v = np.linspace(0.0, 10.0, {n})[None, :]
 buf = np.empty(({n}, {n}, 4), dtype=complex)
 whipple.eigenvalues(P, v, out=buf)
-sys.stdout.write("ready\\n"); sys.stdout.flush(); sys.stdin.readline()
-t0 = time.perf_counter()
-for _ in range({sweeps}):
+sys.stdout.write("ready\\n"); sys.stdout.flush()
+for line in sys.stdin:
+    if line.strip() != "go":
+        break
+    t0 = time.perf_counter()
     whipple.eigenvalues(P, v, out=buf)
-print(time.perf_counter() - t0)
+    sys.stdout.write(f"{{time.perf_counter() - t0!r}}\\n"); sys.stdout.flush()
 """
 
 
-def _process_ceiling(nproc, sweeps, n=1000):
-    """Throughput of ``nproc`` single-thread processes running the sweep at the same moment,
-    over one process alone: what the host gives this kernel, with no threading code at all."""
-    code = _WORKER.format(root=str(ROOT), tests=str(ROOT / "tests"), n=n, sweeps=sweeps)
+class _Workers:
+    """``nproc`` single-thread processes holding the sweep, each timing one sweep per "go"
+    (idle, they block on stdin): :meth:`sweep` runs it on ``k`` of them at the same moment and
+    returns the slowest time. A failure to start is kept in ``error``, not raised."""
 
-    def launch(k):
-        procs = [subprocess.Popen([sys.executable, "-c", code], stdin=subprocess.PIPE,
-                                  stdout=subprocess.PIPE, text=True) for _ in range(k)]
-        for p in procs:                         # all set up before any starts timing
-            p.stdout.readline()
-        for p in procs:
-            p.stdin.write("go\n")
-            p.stdin.flush()
-        times = [float(p.communicate()[0]) for p in procs]
-        return max(times)
-    try:
-        alone = min(launch(1) for _ in range(2))
-        together = min(launch(nproc) for _ in range(2))
-    except (OSError, ValueError) as exc:
-        return f"not measured ({type(exc).__name__}: {exc})"
-    return nproc * alone / together
+    def __init__(self, nproc, n):
+        code = _WORKER.format(root=str(ROOT), tests=str(ROOT / "tests"), n=n)
+        self.error, self.procs = None, []
+        try:
+            self.procs = [subprocess.Popen([sys.executable, "-c", code], stdin=subprocess.PIPE,
+                                           stdout=subprocess.PIPE, text=True)
+                          for _ in range(nproc)]
+            for p in self.procs:
+                if p.stdout.readline().strip() != "ready":
+                    raise RuntimeError("a worker process did not start")
+        except (OSError, RuntimeError) as exc:
+            self.error = f"{type(exc).__name__}: {exc}"
+
+    def sweep(self, k):
+        try:
+            for p in self.procs[:k]:
+                p.stdin.write("go\n")
+                p.stdin.flush()
+            return max(float(p.stdout.readline()) for p in self.procs[:k])
+        except (OSError, ValueError) as exc:
+            self.error = f"{type(exc).__name__}: {exc}"
+            return None
+
+    def close(self):
+        for p in self.procs:
+            try:
+                p.communicate("quit\n", timeout=30)
+            except (OSError, ValueError, subprocess.TimeoutExpired):
+                p.kill()
 
 
 def calls(table):
