@@ -153,3 +153,27 @@ def test_printer_matches_casadi_evaluation():
     want = np.array(f(pt)).ravel()
     got = np.array(ns["k"](*pt), dtype=float)
     np.testing.assert_allclose(got, want, rtol=1e-15, atol=0)
+
+
+def test_prefetched_claims_take_their_place_in_the_ledger(monkeypatch):
+    """derive.claims.prefetch runs the independent documents elsewhere; collect() uses each
+    result once, in ledger order, and computes the others itself."""
+    import concurrent.futures
+    from derive import claims
+    made = []
+
+    def fake(name):
+        made.append(name)
+        return [claims.Claim(id=f"{name}:1", where="w", statement="s", verdict="holds",
+                             correct="", source="src")]
+    monkeypatch.setattr(claims, "document_claims", fake)
+    monkeypatch.setattr(claims, "DOCUMENTS", ("doc.a", "doc.b", "doc.c"))
+    monkeypatch.setattr(claims, "INDEPENDENT", ("doc.c", "doc.a"))
+    monkeypatch.setattr(claims, "_PENDING", {})
+    with concurrent.futures.ThreadPoolExecutor(1) as pool:
+        claims.prefetch(pool)
+        assert set(claims._PENDING) == {"doc.a", "doc.c"}
+        ids = [c.id for c in claims.collect()]
+    assert ids == ["doc.a:1", "doc.b:1", "doc.c:1"]
+    assert sorted(made) == ["doc.a", "doc.b", "doc.c"] and not claims._PENDING
+    assert [c.id for c in claims.collect()] == ids and len(made) == 6   # nothing left pending

@@ -24,6 +24,12 @@ VERDICTS = ("holds", "typo", "wrong", "not-reproducible", "needs-assumption", "u
 #: Checking modules, in ledger order.
 DOCUMENTS = ("derive.claims.paper", "derive.claims.thesis")
 
+#: Checking modules that need none of the Whipple derivation (the paper's plant is its own
+#: model): :func:`prefetch` can run them in another process while the derivation runs here.
+INDEPENDENT = ("derive.claims.paper",)
+
+_PENDING = {}
+
 
 @dataclasses.dataclass
 class Claim:
@@ -72,11 +78,26 @@ def fixed_complex(z, digits=3):
     return f"{fixed(z.real, digits)}{'' if im.startswith('-') else '+'}{im}j"
 
 
+def document_claims(name):
+    """The claims of one checking module (runs in a worker process under :func:`prefetch`)."""
+    return importlib.import_module(name).claims()
+
+
+def prefetch(executor):
+    """Start the :data:`INDEPENDENT` documents on ``executor`` (a process pool);
+    :func:`collect` then takes their results instead of computing them. Claims are plain
+    data, and each document's checks are deterministic, so the ledger is the same bytes."""
+    for name in INDEPENDENT:
+        if name not in _PENDING:
+            _PENDING[name] = executor.submit(document_claims, name)
+
+
 def collect():
     """All claims of all documents, in ledger order; ids must be unique."""
     out = []
     for name in DOCUMENTS:
-        out.extend(importlib.import_module(name).claims())
+        pending = _PENDING.pop(name, None)
+        out.extend(pending.result() if pending is not None else document_claims(name))
     ids = [c.id for c in out]
     dupes = sorted({i for i in ids if ids.count(i) > 1})
     if dupes:
