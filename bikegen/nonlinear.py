@@ -53,6 +53,9 @@ ERRORS = {
     10: "the step size fell below the resolution of t",
 }
 
+#: The kernels' code for a NaN or infinite input (ERRORS[3]).
+ERR_NONFINITE = 3
+
 # Pointers are passed as addresses (c_void_p: cheaper than ctypes pointer objects); every array
 # passed is bound to a name for the duration of the call.
 _d = ctypes.c_void_p
@@ -131,6 +134,17 @@ def _rows(x, shape, width):
                                 dtype=np.float64).reshape(-1, width)
 
 
+def _vector(x, width):
+    """True when x is a C-contiguous float64 vector of ``width`` entries (finiteness is left
+    to the kernel, which checks every input)."""
+    return (type(x) is np.ndarray and x.shape == (width,) and x.dtype == np.float64
+            and x.flags.c_contiguous)
+
+
+def _finite_vector(x, width):
+    return _vector(x, width) and bool(np.isfinite(x).all())
+
+
 def _single_rows(arrays):
     """(1, width) rows of the named (array, width) inputs when each is None or a C-contiguous
     float64 vector of exactly that width with finite entries (one state: the single-call
@@ -139,8 +153,7 @@ def _single_rows(arrays):
     for name, (x, width) in arrays.items():
         if x is None:
             rows[name] = None
-        elif (type(x) is np.ndarray and width and x.shape == (width,) and x.dtype == np.float64
-              and x.flags.c_contiguous and math.isfinite(x.dot(x))):
+        elif width and _finite_vector(x, width):
             rows[name] = x.reshape(1, width)
         else:
             return None
@@ -411,7 +424,35 @@ class NonlinearModel:
         qq, ui = r["q"], r["u_ind"]
         return self._dependent(qq, ui, pt, backend).reshape(shape + (8,))
 
+    def _one_state_derivatives(self, P, q, u_ind, torques):
+        """state_derivatives of one design at one state given as float64 vectors (None when
+        the inputs are anything else, or not finite: the general path then says which): the
+        single-call path, one C call into one buffer."""
+        if not (_vector(q, 8) and _vector(u_ind, 3)):
+            return None
+        if torques is None:
+            nt, tt = 0, None
+        elif _vector(torques, 3):
+            nt, tt = 1, _p(torques)
+        else:
+            return None
+        out = np.empty(16)                              # u, then udot
+        at = _p(out)
+        rc = self._c("state_derivatives")(1, _p(q), _p(u_ind), 1, _p(P.table), nt, tt, at,
+                                          at + 64)
+        if rc == ERR_NONFINITE:
+            return None
+        if rc:
+            self._check(rc, "state_derivatives")
+        return out[:8], out[8:]
+
     def state_derivatives(self, p, q, u_ind, torques=None, backend=None):
+        if backend != "numpy":
+            P = self._validate(p)
+            if P.shape == () and self.backend(backend) == "c":
+                one = self._one_state_derivatives(P, q, u_ind, torques)
+                if one is not None:
+                    return one
         backend, P, pt, r, shape = self._setup(p, backend, q=(q, 8), u_ind=(u_ind, 3),
                                                torques=(torques, 3))
         tt = self._torque_rows(r["torques"])

@@ -22,6 +22,9 @@ ERRORS = {
        "non-finite result",
 }
 
+#: The kernels' code for a NaN or infinite input.
+ERR_NONFINITE = 3
+
 N_STATE, N_INPUT = 4, 2
 STATE_NAMES = ("theta", "theta_d", "phi", "v_r")
 INPUT_NAMES = ("v_m1", "v_m2")
@@ -61,15 +64,12 @@ _address = _clib.address
 
 
 def _one_state(x, u):
-    """(1, 4) and (1, 2) rows when x and u are one state and one input as C-contiguous float64
-    vectors with finite entries and |phi| < pi/2 (the single-call fast path); None otherwise
-    (the general path then validates and reports)."""
-    if (type(x) is np.ndarray and type(u) is np.ndarray and x.shape == (N_STATE,)
+    """True when x and u are one state and one input as C-contiguous float64 vectors with
+    |phi| < pi/2 (the single-call path; the kernel checks finiteness); False otherwise (the
+    general path then validates and reports)."""
+    return (type(x) is np.ndarray and type(u) is np.ndarray and x.shape == (N_STATE,)
             and u.shape == (N_INPUT,) and x.dtype == np.float64 and u.dtype == np.float64
-            and x.flags.c_contiguous and u.flags.c_contiguous
-            and math.isfinite(x.dot(x) + u.dot(u)) and abs(x[2]) < math.pi / 2):
-        return x.reshape(1, N_STATE), u.reshape(1, N_INPUT)
-    return None
+            and x.flags.c_contiguous and u.flags.c_contiguous and abs(x[2]) < math.pi / 2)
 
 
 class PlantModel:
@@ -90,10 +90,6 @@ class PlantModel:
 
     def _prepare(self, x, u, p):
         P = self.validate(p)
-        if P.shape == ():
-            one = _one_state(x, u)
-            if one is not None:
-                return one[0], one[1], P.table, ()
         x = _as_vectors("x", x, N_STATE)
         u = _as_vectors("u", u, N_INPUT)
         try:
@@ -132,12 +128,6 @@ class PlantModel:
         if backend == "c":
             outs = [np.empty((n, w)) for w in widths]
             fn = self._c(name)
-            if n == 1:                                  # one state (a control loop): one call
-                rc = fn(1, _address(X), _address(U), 1, _address(T), *extra,
-                        *[_address(o) for o in outs])
-                if rc:
-                    self._check(rc, name)
-                return outs
 
             def work(start, stop):
                 p = T if T.shape[0] == 1 else T[start:stop]
@@ -154,28 +144,40 @@ class PlantModel:
             self._finite(o, name)
         return outs
 
-    def f(self, x, u, p, backend=None):
+    def _run(self, name, x, u, p, backend, widths, *extra):
+        """Kernel ``name`` at (x, u, p): its outputs (n, w) and the batch shape. One design at
+        one state as float64 vectors (a control loop) is one C call; anything else, or a
+        non-finite input (so that the general path's message names it), is broadcast."""
         backend = self.backend(backend)
+        if backend == "c" and _one_state(x, u):
+            P = self.validate(p)
+            if P.shape == ():
+                outs = [np.empty((1, w)) for w in widths]
+                rc = self._c(name)(1, _address(x), _address(u), 1, _address(P.table), *extra,
+                                   *[_address(o) for o in outs])
+                if rc != ERR_NONFINITE:
+                    if rc:
+                        self._check(rc, name)
+                    return outs, ()
         X, U, T, shape = self._prepare(x, u, p)
-        out, = self._kernel("f", backend, X, U, T, (N_STATE,))
+        return self._kernel(name, backend, X, U, T, widths, *extra), shape
+
+    def f(self, x, u, p, backend=None):
+        (out,), shape = self._run("f", x, u, p, backend, (N_STATE,))
         return out.reshape(shape + (N_STATE,))
 
     def jacobians(self, x, u, p, backend=None):
-        backend = self.backend(backend)
-        X, U, T, shape = self._prepare(x, u, p)
-        A, B = self._kernel("jacobians", backend, X, U, T, (16, 8))
+        (A, B), shape = self._run("jacobians", x, u, p, backend, (16, 8))
         return A.reshape(shape + (4, 4)), B.reshape(shape + (4, 2))
 
     def rk4_step(self, x, u, p, dt, backend=None):
-        backend = self.backend(backend)
         if type(dt) is float:                           # the common case, checked on floats
             dt = _params._scalar("dt", dt)
         else:
             dt = float(_params.as_speeds(dt, "dt"))
         if not dt > 0:
             raise ValueError(f"'dt': the step must be positive, got {dt!r}")
-        X, U, T, shape = self._prepare(x, u, p)
-        out, = self._kernel("rk4_step", backend, X, U, T, (N_STATE,), dt)
+        (out,), shape = self._run("rk4_step", x, u, p, backend, (N_STATE,), dt)
         return out.reshape(shape + (N_STATE,))
 
     def statespace(self, x_e, u_e, p, outputs="state", backend=None):

@@ -183,10 +183,24 @@ def test_nonlinear_single_state_checks_its_inputs():
         whipple_nonlinear.state_derivatives(P, bad, np.zeros(3))
     with pytest.raises(ValueError, match="u_ind"):
         whipple_nonlinear.state_derivatives(P, q, np.zeros(4))
+    with pytest.raises(ValueError, match="torques"):
+        whipple_nonlinear.state_derivatives(P, q, np.zeros(3), np.array([0.0, math.inf, 0.0]))
     frozen = q.copy()
     frozen.setflags(write=False)                   # read-only input: same result
     assert np.array_equal(whipple_nonlinear.state_derivatives(P, frozen, np.ones(3))[1],
                           whipple_nonlinear.state_derivatives(P, q, np.ones(3))[1])
+    # huge finite entries: no overflow warning, the general path's answer
+    big = np.array([0.0, 0.0, 1e200])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        fast = whipple_nonlinear.state_derivatives(P, q, np.ones(3), big)
+    general = whipple_nonlinear.state_derivatives(P, q[None], np.ones(3), big)
+    assert all(np.array_equal(a, b[0], equal_nan=True) for a, b in zip(fast, general))
+    # the numpy backend, asked for, is used (it agrees with C to 1e-12 relative)
+    u_c, ud_c = whipple_nonlinear.state_derivatives(P, q, np.ones(3))
+    u_n, ud_n = whipple_nonlinear.state_derivatives(P, q, np.ones(3), backend="numpy")
+    assert np.allclose(ud_n, ud_c, rtol=1e-12, atol=1e-12 * np.abs(ud_c).max())
+    assert np.allclose(u_n, u_c, rtol=1e-12, atol=1e-12 * np.abs(u_c).max())
 
 
 def test_one_design_stable_intervals_use_the_same_cuts_as_the_vectorized_code():
@@ -231,6 +245,11 @@ def test_plant_single_state_equals_general_path():
             assert np.array_equal(a, b[0])
         assert np.array_equal(plant.rk4_step(x, u, P, 0.01),
                               plant.rk4_step(list(x), list(u), P, 0.01))
+    big = np.array([0.0, 1e200, 0.1, 1.0])           # squares overflow: no warning, same bits
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert np.array_equal(plant.f(big, np.zeros(2), P),
+                              plant.f(big[None], np.zeros(2), P)[0], equal_nan=True)
     with pytest.raises(ValueError, match=r"steering angle phi"):
         plant.f(np.array([0.0, 0.0, 1.6, 1.0]), np.zeros(2), P)
     with pytest.raises(ValueError, match=r"'x'"):
