@@ -32,7 +32,7 @@ def linearize(model=None):
     """Return dict with 'M', 'C1', 'K0', 'K2' (2x2 sympy Matrices) and 'B' (torque map)."""
     if model is None:
         with step("Kane's equations of the Whipple bicycle"):
-            model = whipple.derive()
+            model = whipple.model()
     P = par.BY_NAME
     lam, rR, rF, g = P["lam"], P["rR"], P["rF"], P["g"]
     v = par.v

@@ -44,7 +44,7 @@ def functions(model=None):
     """The four CasADi functions of the module docstring, in a fixed order."""
     if model is None:
         with step("Kane's equations of the Whipple bicycle"):
-            model = whipple.derive()
+            model = whipple.model()
     qs = sp.symbols("q1:9", real=True)
     us = sp.symbols("u1:9", real=True)
     plain = dict(zip(model.q, qs))

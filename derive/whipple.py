@@ -33,6 +33,7 @@ constraint solves are left numeric (derive.linearize does them at the operating 
 """
 
 import dataclasses
+import functools
 
 import sympy as sp
 import sympy.physics.mechanics as me
@@ -71,6 +72,13 @@ class WhippleModel:
         O = self.points["dn"]
         g = par.BY_NAME["g"]
         return -sum(b.mass * g * b.masscenter.pos_from(O).dot(N.z) for b in self.bodies)
+
+
+@functools.lru_cache(maxsize=1)
+def model():
+    """:func:`derive`, once per process: the linearization, the nonlinear kernels and the
+    claims ledger all read the same model (callers must not modify it)."""
+    return derive()
 
 
 def derive():

@@ -60,9 +60,8 @@ def ours():
     return lin, coef
 
 
-@functools.lru_cache(maxsize=None)
 def model():
-    return whipple.derive()
+    return whipple.model()
 
 
 def benchmark_point():
