@@ -448,9 +448,9 @@ class NonlinearModel:
 
     def state_derivatives(self, p, q, u_ind, torques=None, backend=None):
         if backend != "numpy":
-            P = self._validate(p)
-            if P.shape == () and self.backend(backend) == "c":
-                one = self._one_state_derivatives(P, q, u_ind, torques)
+            p = self._validate(p)                       # once: _setup takes it as it is
+            if p.shape == () and self.backend(backend) == "c":
+                one = self._one_state_derivatives(p, q, u_ind, torques)
                 if one is not None:
                     return one
         backend, P, pt, r, shape = self._setup(p, backend, q=(q, 8), u_ind=(u_ind, 3),

@@ -150,10 +150,10 @@ class PlantModel:
         non-finite input (so that the general path's message names it), is broadcast."""
         backend = self.backend(backend)
         if backend == "c" and _one_state(x, u):
-            P = self.validate(p)
-            if P.shape == ():
+            p = self.validate(p)                        # once: _prepare takes it as it is
+            if p.shape == ():
                 outs = [np.empty((1, w)) for w in widths]
-                rc = self._c(name)(1, _address(x), _address(u), 1, _address(P.table), *extra,
+                rc = self._c(name)(1, _address(x), _address(u), 1, _address(p.table), *extra,
                                    *[_address(o) for o in outs])
                 if rc != ERR_NONFINITE:
                     if rc:

@@ -176,6 +176,7 @@ def derive_targets(names, key=None, use_cache=True):
         return [expressions(name, key, use_cache) for name in names]
     finally:
         if pool is not None:
+            claims.forget_prefetched()
             pool.shutdown(wait=True, cancel_futures=True)
 
 

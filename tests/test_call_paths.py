@@ -158,6 +158,28 @@ def test_triangle_warning_names_the_caller_on_both_paths():
         assert caught[0].filename == __file__
 
 
+def test_one_warning_per_call_when_the_short_path_falls_back():
+    """A dict is validated once per call, also when a one-state call leaves the short path
+    (a list state, a NaN): a triangle-inequality warning is given once, at the caller's line."""
+    p = whipple.benchmark_parameters()
+    p1 = 0.5 * (p["IBxx"] + p["IBzz"]) + math.hypot(0.5 * (p["IBxx"] - p["IBzz"]), p["IBxz"])
+    p2 = 0.5 * (p["IBxx"] + p["IBzz"]) - math.hypot(0.5 * (p["IBxx"] - p["IBzz"]), p["IBxz"])
+    b = dict(p, IByy=(p1 + p2) * 1.02)
+    q = whipple_nonlinear.configuration(whipple_nonlinear.parameters(p), 0.0, 0.0)
+    nan_state = q.copy()
+    nan_state[3] = math.nan
+    for state, raises in ((q, False), (list(q), False), (nan_state, True)):
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            if raises:
+                with pytest.raises(ValueError, match="q"):
+                    whipple_nonlinear.state_derivatives(b, state, np.zeros(3))
+            else:
+                whipple_nonlinear.state_derivatives(b, state, np.zeros(3))
+        assert len(caught) == 1 and caught[0].filename == __file__, \
+            [str(c.message) for c in caught]
+
+
 def test_nonlinear_single_state_equals_general_path():
     rng = np.random.default_rng(5)
     for p in _designs(8):

@@ -177,3 +177,7 @@ def test_prefetched_claims_take_their_place_in_the_ledger(monkeypatch):
     assert ids == ["doc.a:1", "doc.b:1", "doc.c:1"]
     assert sorted(made) == ["doc.a", "doc.b", "doc.c"] and not claims._PENDING
     assert [c.id for c in claims.collect()] == ids and len(made) == 6   # nothing left pending
+    with concurrent.futures.ThreadPoolExecutor(1) as pool:    # a derivation that stopped early
+        claims.prefetch(pool)
+        claims.forget_prefetched()
+    assert not claims._PENDING

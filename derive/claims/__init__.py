@@ -56,7 +56,7 @@ class Claim:
 def small(x, floor):
     """A non-negative error ``x`` as the ledger prints it: ``0`` when exactly zero, ``< floor``
     when below ``floor`` (round-off, whose digits differ between CPUs and BLAS builds and would
-    make ``generated/`` depend on the machine), else one significant digit and a half."""
+    make ``generated/`` depend on the machine), else two significant digits."""
     x = float(x)
     if x == 0.0:
         return "0"
@@ -90,6 +90,12 @@ def prefetch(executor):
     for name in INDEPENDENT:
         if name not in _PENDING:
             _PENDING[name] = executor.submit(document_claims, name)
+
+
+def forget_prefetched():
+    """Drop results :func:`prefetch` started that :func:`collect` has not taken (after a
+    derivation stopped early), so that no later collect() in this process uses them."""
+    _PENDING.clear()
 
 
 def collect():
