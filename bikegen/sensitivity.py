@@ -142,8 +142,8 @@ def sensitivities(p, backend=None):
         dweave = np.empty((n, 2, k))
         dcap = np.empty((n, k))
         at = _clib.address
-        KERNELS.check(_c("boundaries")(n, coef.ctypes.data, at(jac), at(weave), at(capsize),
-                                       at(dweave), at(dcap)),
+        KERNELS.check(_c("boundaries")(n, wh._MODEL._coefficient_address(P), at(jac), at(weave),
+                                       at(capsize), at(dweave), at(dcap)),
                       "sensitivity boundaries")
     else:
         dweave, dcap = boundary_gradients(coef, jac, weave, capsize)
@@ -207,6 +207,7 @@ def eigenvalue_sensitivities(p, v, backend=None):
     k = P.table.shape[1]
     out = np.empty((total, 4, k), dtype=np.complex128)
     nd = coef.shape[0]
+    coef_at = model._coefficient_address(P) if backend == "c" else None
 
     def work(start, stop):
         design, speed = model._points(P, vv, shape, False, start, stop)
@@ -214,7 +215,7 @@ def eigenvalue_sensitivities(p, v, backend=None):
             e = np.ascontiguousarray(eig[start:stop]).view(np.float64)
             dst = out[start:stop].view(np.float64)
             at = _clib.address
-            KERNELS.check(_c("eigenvalues")(stop - start, nd, coef.ctypes.data, at(jac),
+            KERNELS.check(_c("eigenvalues")(stop - start, nd, coef_at, at(jac),
                                             at(design), at(speed), at(e), at(dst)),
                           "sensitivity eigenvalues")
         else:

@@ -122,6 +122,20 @@ def _atomic_write_bytes(path, data):
             os.unlink(tmp)
 
 
+def _load_cached(name, key):
+    """The cache entry of target ``name`` ({key, files, sources}) when it was written under
+    ``key``; None when it is missing, partial, from another version or under another key."""
+    try:
+        with open(CACHE / f"{name}.pickle", "rb") as fh:
+            cached = pickle.load(fh)
+        if cached.get("key") == key and "files" in cached and "sources" in cached:
+            return cached
+    except (OSError, EOFError, pickle.UnpicklingError, AttributeError, ImportError,
+            KeyError, TypeError):
+        pass
+    return None
+
+
 def expressions(name, key=None, use_cache=True):
     """Stage 1 for target ``name``: {path: (template, context)} and the target's SOURCES, from
     the cache when its key matches, else derived (and cached when ``use_cache``)."""
@@ -129,31 +143,17 @@ def expressions(name, key=None, use_cache=True):
     path = CACHE / f"{name}.pickle"
     if use_cache:
         key = key or derivation_key()
-        try:
-            with open(path, "rb") as fh:
-                cached = pickle.load(fh)
-            if cached.get("key") == key:
-                print(f"expressions of {name}: cached ({os.path.relpath(path, ROOT)})",
-                      file=sys.stderr)
-                return cached["files"], cached["sources"]
-        except (OSError, EOFError, pickle.UnpicklingError, AttributeError, ImportError,
-                KeyError, TypeError):
-            pass                      # missing, partial or from another version: derive
+        cached = _load_cached(name, key)
+        if cached is not None:
+            print(f"expressions of {name}: cached ({os.path.relpath(path, ROOT)})",
+                  file=sys.stderr)
+            return cached["files"], cached["sources"]
     target = importlib.import_module(name)
     files, sources = target.files(), list(target.SOURCES)
     if use_cache:
         _atomic_write_bytes(path, pickle.dumps({"key": key, "files": files, "sources": sources},
                                                protocol=pickle.HIGHEST_PROTOCOL))
     return files, sources
-
-
-def _cached(name, key):
-    """True when target ``name``'s expressions are in the cache under ``key``."""
-    try:
-        with open(CACHE / f"{name}.pickle", "rb") as fh:
-            return pickle.load(fh).get("key") == key
-    except Exception:                 # missing, partial, from another version
-        return False
 
 
 def derive_targets(names, key=None, use_cache=True):
@@ -165,7 +165,7 @@ def derive_targets(names, key=None, use_cache=True):
     key = key or (derivation_key() if use_cache else None)
     pool = None
     if ("derive.target_claims" in names and (os.cpu_count() or 1) > 1
-            and not (use_cache and _cached("derive.target_claims", key))):
+            and not (use_cache and _load_cached("derive.target_claims", key) is not None)):
         from . import claims
         pool = concurrent.futures.ProcessPoolExecutor(
             1, mp_context=multiprocessing.get_context("spawn"))
