@@ -327,7 +327,7 @@ def _ref(t):
 
 # -- the benchmark ------------------------------------------------------------------------------
 def run(table, quick):
-    from generated import whipple_nonlinear as wnl
+    from bikegen import whipple_nonlinear as wnl
     timeit = _timeit()
     threads = os.environ.get("BIKEGEN_NUM_THREADS")
     os.environ["BIKEGEN_NUM_THREADS"] = "1"

@@ -122,7 +122,7 @@ def fmt(seconds):
 
 
 def sweep(table, n_designs, n_speeds, quick):
-    from generated import whipple
+    from bikegen import whipple
     rng = random.Random(1)
     designs = stack([random_bicycle(rng) for _ in range(n_designs)], (n_designs, 1))
     v = np.linspace(0.0, 10.0, n_speeds)[None, :]
@@ -199,7 +199,7 @@ def multicore(table, P, v, eig_buf, ok_buf, quick):
     rounds the machine's own ceiling for this kernel: as many independent single-thread
     processes at once as there are CPUs, against one of them alone (no shared pool, no shared
     memory)."""
-    from generated import whipple
+    from bikegen import whipple
     npts = P.table.shape[0] * v.size
     ncpu = os.cpu_count() or 1
     group = f"multi-core: whipple.eigenvalues, {npts} points"
@@ -289,7 +289,7 @@ import os, sys, time, random
 os.environ["BIKEGEN_NUM_THREADS"] = "1"
 sys.path[:0] = [{root!r}, {tests!r}]
 import numpy as np
-from generated import whipple
+from bikegen import whipple
 from bicycles import random_bicycle, stack
 rng = random.Random(1)
 P = whipple.parameters(stack([random_bicycle(rng) for _ in range({n})], ({n}, 1)))
@@ -345,7 +345,7 @@ class _Workers:
 def calls(table):
     """Single-point call overhead (the goal: < 20 us with validated parameters, < 50 us from a
     plain dict), against numpy and BicycleParameters doing the same one point."""
-    from generated import whipple
+    from bikegen import whipple
     group = "single calls: one design at one speed, 1 thread"
     os.environ["BIKEGEN_NUM_THREADS"] = "1"
     p = whipple.benchmark_parameters()
@@ -377,7 +377,7 @@ def calls(table):
 def plant_calls(table):
     """The controller plant (Chidzonga & Eitelberg) one state at a time, as in a control loop:
     the C kernels against the generated numpy kernels."""
-    from generated import plant
+    from bikegen import plant
     group = "controller plant: one state per call (a control loop), 1 thread"
     P = plant.parameters(plant.nominal_parameters())
     x, u = np.array([0.05, 0.0, 0.2, 0.5]), np.array([0.1, -0.2])
@@ -394,7 +394,7 @@ def plant_calls(table):
 
 def memory(table, npts):
     """Peak memory beyond the output array for a large is_stable and eigenvalues sweep."""
-    from generated import whipple
+    from bikegen import whipple
     rng = random.Random(2)
     n = 1000
     designs = whipple.parameters(stack([random_bicycle(rng) for _ in range(n)], (n, 1)))
@@ -490,7 +490,7 @@ def main(argv=None):
     ap.add_argument("--results", default=str(ROOT / "bench" / "results.md"),
                     help="markdown copy of the results (default bench/results.md; '' for none)")
     args = ap.parse_args(argv)
-    from generated import whipple
+    from bikegen import whipple
     import datetime
     header = [f"{datetime.date.today().isoformat()}, {machine()}, {os.cpu_count()} CPUs",
               f"bikegen backend {whipple.backend()}; Python {sys.version.split()[0]}, "

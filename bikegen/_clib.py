@@ -14,16 +14,6 @@ import warnings
 
 import numpy as np
 
-#: Messages of the error codes shared by the linear kernels (generated/c/bikegen_whipple.h);
-#: other generated modules pass their own table to :class:`Kernels`.
-ERRORS = {
-    1: "a required pointer is NULL",
-    2: "a count is negative",
-    3: "an input is NaN or infinite",
-    4: "input outside the model's domain (det M <= 0 or no finite roots)",
-    5: "a design index is out of range",
-}
-
 _LIB = None
 _TRIED = False
 _WHY = None
@@ -31,10 +21,9 @@ _WHY = None
 # Arrays are passed to the kernels as addresses (:func:`address`), declared ``c_void_p``: a
 # ctypes pointer object (``arr.ctypes.data_as``) costs about 3 us to build, an address 0.5 us.
 # The caller keeps every array it passes alive for the duration of the call.
-_d = ctypes.c_void_p
-_i64 = ctypes.c_int64
-_pi64 = ctypes.c_void_p
-_u8 = ctypes.c_void_p
+#: ctypes of the argument types named in a spec's ``entry_points``.
+CTYPES = {"ptr": ctypes.c_void_p, "i64": ctypes.c_int64, "f64": ctypes.c_double,
+          "int": ctypes.c_int}
 
 
 def library_path():
@@ -91,23 +80,41 @@ def function(name, argtypes, restype=ctypes.c_int):
 class Kernels:
     """The C entry points ``<prefix>_<name>`` of one generated module: their signatures
     (declared once, on first use), the backend choice, and the translation of the module's
-    error codes into exceptions. Shared by the linear, nonlinear, plant and sensitivity
-    modules.
+    error codes into exceptions. Shared by every analysis's runtime; built from the model's
+    spec (:meth:`from_spec`).
 
     ``errors`` maps codes to messages; codes in ``input_codes`` (all codes when None) mean bad
     input and raise ValueError, the others raise ``failure`` (a kernel that failed on valid
     input). ``probe`` names the entry point whose presence means the library has this module.
     """
 
-    def __init__(self, prefix, signatures, errors=None, input_codes=None, failure=ValueError,
+    def __init__(self, prefix, signatures, errors, input_codes=None, failure=ValueError,
                  probe=None):
         self.prefix = prefix
         self.signatures = dict(signatures)
-        self.errors = dict(ERRORS if errors is None else errors)
+        self.errors = dict(errors)
         self.input_codes = None if input_codes is None else frozenset(input_codes)
         self.failure = failure
         self.probe = probe or next(iter(self.signatures))
         self._fns, self._lib = {}, None
+        self.names = {}
+
+    @classmethod
+    def from_spec(cls, part, failure=ValueError, probe=None):
+        """The kernels of one analysis of a model spec (``prefix``, ``entry_points``,
+        ``errors``; codes not marked ``input`` raise ``failure``)."""
+        signatures = {name: [CTYPES[t] for t in types]
+                      for name, types in part["entry_points"].items()}
+        errors = {int(code): e["message"] for code, e in part["errors"].items()}
+        inputs = [int(code) for code, e in part["errors"].items() if e["input"]]
+        input_codes = None if len(inputs) == len(errors) else inputs
+        kernels = cls(part["prefix"], signatures, errors, input_codes, failure, probe)
+        kernels.names = {e["name"]: int(code) for code, e in part["errors"].items()}
+        return kernels
+
+    def code(self, name):
+        """The error code named ``name`` (e.g. 'NONFINITE') in the spec's table."""
+        return self.names[name]
 
     def function(self, name):
         """The entry point ``name`` (None when the C kernels are not available)."""

@@ -22,7 +22,7 @@ def path(name):
 
 def load(name_or_file):
     """Benchmark parameters of a bicycle given by name or by the path of a parameter file."""
-    from generated import whipple
+    from bikegen import whipple
     if str(name_or_file).lower() == "benchmark":
         return whipple.benchmark_parameters()
     candidate = pathlib.Path(name_or_file)

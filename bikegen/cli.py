@@ -62,7 +62,7 @@ def cmd_bikes(args):
 
 def cmd_boundaries(args):
     """Closed-form weave and capsize speeds and the stable intervals (m/s)."""
-    from generated import whipple
+    from bikegen import whipple
     b = whipple.boundaries(_bike(args.bike))
     weave = [v for v in b["weave"] if np.isfinite(v)]
     print("weave speed(s):   " + (", ".join(f"{v:.6f}" for v in weave) or "none") + " m/s")
@@ -77,7 +77,7 @@ def cmd_boundaries(args):
 
 def cmd_eig(args):
     """Eigenvalues (1/s) versus speed, modes followed and named; optional mode shapes, CSV, figure."""
-    from generated import whipple
+    from bikegen import whipple
     from . import modes
     p = _bike(args.bike)
     speeds = parse_range(args.speeds, "--speeds")
@@ -122,8 +122,7 @@ def _vary(spec, names):
 def stability_map(p, xname, xs, yname, ys, vmax, chunk=20000, report=None):
     """Width (m/s) of the stable speed range in (0, vmax) over a grid of two parameters:
     array (len(ys), len(xs)), from the closed-form boundaries."""
-    from generated import whipple
-    from . import linear
+    from bikegen import whipple
     X, Y = np.meshgrid(xs, ys)
     flat = X.size
     width = np.empty(flat)
@@ -133,7 +132,7 @@ def stability_map(p, xname, xs, yname, ys, vmax, chunk=20000, report=None):
         q[xname] = X.ravel()[start:stop]
         q[yname] = Y.ravel()[start:stop]
         coef = whipple.coefficients(q)
-        width[start:stop] = linear.stable_width(coef, vmax)
+        width[start:stop] = whipple.stable_width(coef, vmax)
         if report:
             report(stop, flat)
     return width.reshape(X.shape)
@@ -141,7 +140,7 @@ def stability_map(p, xname, xs, yname, ys, vmax, chunk=20000, report=None):
 
 def cmd_map(args):
     """Width of the stable speed range over a grid of two parameters, as an image (and CSV)."""
-    from generated import whipple
+    from bikegen import whipple
     p = _bike(args.bike)
     if len(args.vary) != 2:
         raise UserError("map needs exactly two --vary NAME=start:stop:count")
@@ -171,7 +170,7 @@ def cmd_simulate(args):
             rocking.rocking_figure(args.plot, amplitudes=[args.amplitude])
             print(f"wrote {args.plot}")
         return
-    from generated import whipple_nonlinear as wn
+    from bikegen import whipple_nonlinear as wn
     p = wn.parameters(_bike(args.bike))
     if args.duration <= 0:
         raise UserError("--duration must be positive")
@@ -196,7 +195,7 @@ def cmd_simulate(args):
 
 def cmd_claims(args):
     """Summary of the claims ledger: verdict counts per document."""
-    import generated
+    from bikegen import generated
     path = pathlib.Path(generated.__file__).resolve().parent / "claims.json"
     data = json.loads(path.read_text())["claims"]
     sources = sorted({c["id"].split(":")[0] for c in data})
@@ -261,8 +260,8 @@ def build_parser():
 
 def cmd_sensitivity(args):
     """Ranked sensitivities (elasticities) of the weave and capsize speeds."""
-    from . import sensitivity
-    rows = sensitivity.table(_bike(args.bike), by=args.by)
+    from . import sensitivity, whipple
+    rows = whipple.sensitivity_table(_bike(args.bike), by=args.by)
     if args.top is not None:
         if args.top < 1:
             raise UserError(f"--top must be at least 1, got {args.top}")

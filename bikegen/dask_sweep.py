@@ -48,7 +48,7 @@ BLOCK_POINTS = 1 << 19
 
 
 def _whipple():
-    from generated import whipple
+    from bikegen import whipple
     return whipple
 
 

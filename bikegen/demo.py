@@ -12,7 +12,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default="out", help="folder for the figures (default: out)")
     args = ap.parse_args(argv)
-    from generated import whipple
+    from bikegen import whipple
     from . import plots
 
     p = whipple.benchmark_parameters()

@@ -1,93 +1,138 @@
-"""Batch logic of the linearized-bicycle kernels, shared by the generated modules.
+"""The linear analysis at run time, for any model whose spec declares it: validation,
+broadcasting of designs against speeds, the per-design coefficient cache, the choice between
+the compiled (C) and numpy backends, and the public API of a linear model (canonical matrices,
+characteristic polynomial, eigenvalues, stability and its closed-form boundaries).
 
-A generated module (``generated/whipple.py``) supplies the numpy kernels printed from the
-derivation and the names of its C entry points; :class:`LinearModel` adds validation,
-broadcasting of designs against speeds, the per-design coefficient cache, and the choice
-between the compiled (C) and numpy backends. Equation references are to Meijaard et al.
-(2007) for the model and to Pozza (2009), ch. 3 and App. B, for the polynomial and the
-Lienard-Chipart conditions.
+Everything model-specific comes from the model's spec (``bikegen.spec``: parameter names and
+rules, coordinates, the coefficient layout, C entry points and error codes) and its generated
+numpy kernels. Equation references are to Meijaard et al. (2007) for the model
+M q'' + v C1 q' + (g K0 + v^2 K2) q = f and to Pozza (2009), ch. 3 and App. B, for the
+polynomial and the Lienard-Chipart conditions. For two degrees of freedom the per-design
+coefficients are a0 b1 c0 c2 d1 d3 e0 e2 r0 r2 r4 (the spec's ``coefficients``):
+
+    det(M s^2 + v C1 s + g K0 + v^2 K2) = a0 s^4 + b1 v s^3 + (c0 + c2 v^2) s^2
+                                          + (d1 v + d3 v^3) s + (e0 + e2 v^2),
+    Delta3 = v^2 (r4 v^4 + r2 v^2 + r0).
 """
 
 import math
 
 import numpy as np
 
-from . import _clib, _parallel
+from . import _clib, _parallel, spec as _spec
 from . import params as _params
-
-COEFFICIENTS = ("a0", "b1", "c0", "c2", "d1", "d3", "e0", "e2", "r0", "r2", "r4")
-_I = {name: k for k, name in enumerate(COEFFICIENTS)}
 
 #: Speeds taking the single-call path: plain and numpy real scalars (not bool).
 _SCALARS = (float, int, np.floating, np.integer)
 
-_d, _i64, _pi64, _u8 = _clib._d, _clib._i64, _clib._pi64, _clib._u8
-#: C entry points of a linear model (generated/c/bikegen_whipple.h), without the prefix.
-SIGNATURES = {
-    "canonical": [_i64, _d, _d],
-    "coefficients": [_i64, _d, _d],
-    "charpoly": [_i64, _i64, _d, _pi64, _d, _d],
-    "eigenvalues": [_i64, _i64, _d, _pi64, _d, _d],
-    "is_stable": [_i64, _i64, _d, _pi64, _d, _u8],
-    "charpoly_grid": [_i64, _d, _i64, _d, _i64, _i64, _d],
-    "eigenvalues_grid": [_i64, _d, _i64, _d, _i64, _i64, _d],
-    "is_stable_grid": [_i64, _d, _i64, _d, _i64, _i64, _u8],
-    "boundaries": [_i64, _d, _d, _d],
-}
+#: The closed-form (two degrees of freedom) coefficient layout the numpy mirrors below
+#: implement; a spec must declare exactly this layout for them (checked when a model loads).
+_QUARTIC_TERMS = ("a0", "b1", "c0", "c2", "d1", "d3", "e0", "e2", "r0", "r2", "r4")
 
 
 class LinearModel:
-    """Kernels of one linear bicycle model. See ``generated/whipple.py`` for the public API."""
+    """The linear analysis of one model, bound to its spec and generated kernels."""
 
-    def __init__(self, prefix, names, numpy_canonical, numpy_coefficients, checks, warm_run):
-        self.prefix = prefix
-        self.kernels = _clib.Kernels(prefix, SIGNATURES, probe="coefficients")
-        self.warm_run = int(warm_run)    # the C grid kernel's cold-restart period, in speeds
-        self.names = tuple(names)
-        self._np_canonical = numpy_canonical
-        self._np_coefficients = numpy_coefficients
-        self._checks = checks
+    def __init__(self, model):
+        self.spec, part, self._np = _spec.analysis(model, "linear")
+        self.part = part
+        self.name = model
+        self.names = _spec.parameter_names(self.spec)
+        self.coefficient_names = tuple(part["coefficients"])
+        self.index = {name: k for k, name in enumerate(self.coefficient_names)}
+        self.dof = int(part["dof"])
+        self.coordinates = tuple(part["coordinates"])
+        if self.dof != 2 or set(self.coefficient_names) != set(_QUARTIC_TERMS):
+            raise NotImplementedError(
+                f"model {model!r}: the linear runtime implements two degrees of freedom with "
+                f"coefficients {' '.join(_QUARTIC_TERMS)}; the spec declares {self.dof} and "
+                f"{' '.join(self.coefficient_names)}")
+        self.degree = 2 * self.dof
+        self.prefix = part["prefix"]
+        self.kernels = _clib.Kernels.from_spec(part, probe="coefficients")
+        self.warm_run = int(part["warm_run"])  # the C grid kernel's cold-restart period
+        self._checks = _params.rule_checks(self.spec["rules"])
+        self._nominal = {k: dict(v) for k, v in self.spec["nominal"].items()}
 
-    # -- backends --------------------------------------------------------------------------
+    # -- backends and parameters -----------------------------------------------------------
     def backend(self, backend=None):
-        """'c' or 'numpy': the requested backend, or the best available one."""
+        """The backend in use ('c' or 'numpy'), or check that ``backend`` is available."""
         return self.kernels.backend(backend)
 
     def _c(self, name):
         return self.kernels.function(name)
 
-    # -- per design ------------------------------------------------------------------------
-    def validate(self, p):
+    def parameters(self, p):
+        """Validate ``p`` once; the returned object can be passed to every function here."""
         return _params.validate(p, self.names, self._checks)
 
+    validate = parameters
+
+    def nominal(self, name=None):
+        """A nominal parameter set of the spec (the first one when ``name`` is None), as a
+        dict."""
+        if name is None:
+            name = next(iter(self._nominal))
+        return dict(self._nominal[name])
+
+    def load_parameters(self, path, uncertainties=False):
+        """Parameters from a BicycleParameters-style ``name = value[+/-uncertainty]`` file.
+
+        Names that are not parameters of this model are ignored, missing ones are an error
+        naming the file. With ``uncertainties=True`` returns (values, uncertainties).
+        """
+        return _params.load_parameters(path, self.names, uncertainties=uncertainties)
+
+    # -- per design ------------------------------------------------------------------------
     def _numpy_columns(self, P):
         return [P.table[:, k] for k in range(len(self.names))]
 
-    def _design_table(self, name, numpy_kernel, width, P, backend):
+    def _design_table(self, name, width, P, backend):
         """Per-design kernel ``name`` over the designs of P: (n, width)."""
         n = P.table.shape[0]
         if backend == "c":
             out = np.empty((n, width))
             self.kernels.check(self._c(name)(n, _clib.address(P.table), _clib.address(out)), name)
             return out
-        cols = numpy_kernel(*self._numpy_columns(P))
+        (cols,) = getattr(self._np, name)(self._numpy_columns(P))
         return np.stack([np.broadcast_to(c, (n,)) for c in cols], axis=-1)
 
     def canonical_table(self, P, backend):
-        return self._design_table("canonical", self._np_canonical, 16, P, backend)
+        return self._design_table("canonical", 4 * self.dof * self.dof, P, backend)
 
     def coefficient_table(self, P, backend):
         key = ("coefficients", backend)
         hit = P._cache.get(key)
         if hit is not None:
             return hit
-        out = self._design_table("coefficients", self._np_coefficients, len(COEFFICIENTS), P,
-                                 backend)
+        out = self._design_table("coefficients", len(self.coefficient_names), P, backend)
         if backend == "numpy" and not (out[:, 0] > 0).all():
             raise ValueError("coefficients: det M <= 0 (mass matrix not positive definite)")
         out.setflags(write=False)
         P._cache[key] = out
         return out
+
+    def canonical(self, p, backend=None):
+        """(M, C1, K0, K2), each of shape p.shape + (n, n); rows/columns the coordinates.
+
+        Units (coordinates in rad, inputs in N m): M kg m^2, C1 kg m^2 (per m/s of speed),
+        K0 kg m (per m/s^2 of g), K2 kg (per (m/s)^2). Meijaard et al. (2007), eq. (2.1).
+        """
+        P = self.parameters(p)
+        n = self.dof
+        table = self.canonical_table(P, self.backend(backend)).reshape(P.shape + (4, n, n))
+        return tuple(table[..., k, :, :] for k in range(4))
+
+    def coefficients(self, p, backend=None):
+        """Speed-independent coefficients (the spec's ``coefficients``), shape p.shape + (k,).
+
+        Two degrees of freedom: a0 = det M, b1 = M*C1, c0 = g M*K0, c2 = M*K2 + det C1,
+        d1 = g C1*K0, d3 = C1*K2, e0 = g^2 det K0, e2 = g K0*K2 (Pozza 2009, App. B, with * the
+        bilinear operator of ch. 3); r0, r2, r4 with Delta3 = v^2 (r4 v^4 + r2 v^2 + r0).
+        """
+        P = self.parameters(p)
+        table = self.coefficient_table(P, self.backend(backend))
+        return table.reshape(P.shape + (len(self.coefficient_names),)).copy()
 
     # -- per point -------------------------------------------------------------------------
     def _layout(self, p, v):
@@ -194,11 +239,11 @@ class LinearModel:
                 design, speed = self._points(P, v, shape, grid, start, stop, vflat)
                 c = coef[design]
                 if kind == "charpoly":
-                    out[start:stop] = polynomial(c, speed)
+                    out[start:stop] = polynomial(c, speed, self.index)
                 elif kind == "eigenvalues":
-                    out[start:stop] = polynomial_roots(polynomial(c, speed))
+                    out[start:stop] = polynomial_roots(polynomial(c, speed, self.index))
                 else:
-                    out[start:stop, 0] = lienard_chipart(c, speed)
+                    out[start:stop, 0] = lienard_chipart(c, speed, self.index)
 
         if kind == "eigenvalues" and backend == "c" and grid:
             # chunks start at cold-restart speeds (multiples of warm_run within a row), so the
@@ -231,15 +276,33 @@ class LinearModel:
         return out.reshape(shape + (width,))
 
     def charpoly(self, p, v, backend=None, out=None):
+        """Coefficients of s^N ... s^0 of det(M s^2 + v C1 s + g K0 + v^2 K2) at speeds v (m/s),
+        shape (..., N + 1), not normalized (the s^N coefficient is det M). ``out``: an optional
+        float64 array of that shape to write into (reused buffers avoid page faults in large
+        sweeps)."""
         return self._per_point("charpoly", p, v, backend, out)
 
     def eigenvalues(self, p, v, backend=None, out=None):
+        """Eigenvalues (1/s) at speeds v (m/s): complex, shape (..., N), sorted by real part,
+        then imaginary part (the roots of :meth:`charpoly`). ``out``: an optional complex128
+        array of that shape to write into."""
         return self._per_point("eigenvalues", p, v, backend, out)
 
     def is_stable(self, p, v, backend=None, out=None):
+        """True where every eigenvalue has negative real part (Lienard-Chipart, Pozza 2009,
+        eqs. 3.8-3.12), shape (...). Boundary speeds (a root on the imaginary axis) and v = 0
+        are not stable. ``out``: an optional bool array of that shape to write into."""
         return self._per_point("is_stable", p, v, backend, out)
 
     def boundaries(self, p, backend=None):
+        """Closed-form stability boundaries on v > 0 (m/s).
+
+        Returns a dict: ``weave`` (..., 2) -- speeds where the oscillatory pair crosses the
+        imaginary axis (roots of r4 x^2 + r2 x + r0 in x = v^2 with a1 a3 > 0), ascending,
+        NaN-padded; ``capsize`` (..., 1) -- the positive root of e0 + e2 v^2, or NaN; and, for
+        a single design, ``stable`` -- the open intervals (low, high) of asymptotic stability
+        (high may be inf).
+        """
         backend = self.backend(backend)
         P = self.validate(p)
         coef = self.coefficient_table(P, backend)
@@ -251,42 +314,54 @@ class LinearModel:
                                        _clib.address(capsize))
             self.kernels.check(rc, "boundaries")
         else:
-            weave, capsize = boundary_speeds(coef)
+            weave, capsize = boundary_speeds(coef, self.index)
         result = {"weave": weave.reshape(P.shape + (2,)),
                   "capsize": capsize.reshape(P.shape + (1,))}
         if P.shape == ():
-            result["stable"] = stable_intervals(coef[0])
+            result["stable"] = stable_intervals(coef[0], self.index)
         return result
 
     def state_space(self, p, v, backend=None):
+        """(A, B) of x' = A x + B f, x = [coordinates, their rates], f = the inputs; A of shape
+        (..., 2n, 2n), B of shape (..., 2n, n)."""
         backend = self.backend(backend)
         P = self.validate(p)
         v = _params.as_speeds(v)
         shape = np.broadcast_shapes(P.shape, v.shape)
-        can = self.canonical_table(P, backend).reshape(P.shape + (4, 2, 2))
+        n = self.dof
+        can = self.canonical_table(P, backend).reshape(P.shape + (4, n, n))
         M, C1, K0, K2 = (can[..., k, :, :] for k in range(4))
         g = P["g"][..., None, None]
         vv = v[..., None, None]
-        Minv = inverse2(M)
+        Minv = inverse2(M) if n == 2 else np.linalg.inv(M)
         K = g * K0 + vv**2 * K2
-        A = np.zeros(shape + (4, 4))
-        A[..., 0:2, 2:4] = np.eye(2)
-        A[..., 2:4, 0:2] = -Minv @ K
-        A[..., 2:4, 2:4] = -Minv @ (vv * C1)
-        B = np.zeros(shape + (4, 2))
-        B[..., 2:4, :] = np.broadcast_to(Minv, shape + (2, 2))
+        A = np.zeros(shape + (2 * n, 2 * n))
+        A[..., 0:n, n:] = np.eye(n)
+        A[..., n:, 0:n] = -Minv @ K
+        A[..., n:, n:] = -Minv @ (vv * C1)
+        B = np.zeros(shape + (2 * n, n))
+        B[..., n:, :] = np.broadcast_to(Minv, shape + (n, n))
         return A, B
 
+    def stable_width(self, coef, vmax):
+        """Total length of the speed intervals in (0, vmax) where each design (rows of the
+        coefficient table ``coef``) is asymptotically stable (see :func:`stable_width`)."""
+        return stable_width(coef, vmax, self.index)
 
-# -- numpy implementations of the per-point operations (mirrors of the C kernels) -------------
-def polynomial(coef, v):
+    def stable_intervals(self, coef):
+        """Open speed intervals of asymptotic stability of one design's coefficient row."""
+        return stable_intervals(coef, self.index)
+
+
+# -- numpy mirrors of the two-degree-of-freedom C kernels; I: coefficient name -> column ------
+def polynomial(coef, v, I):
     """a0..a4 at speeds v: a0, b1 v, c0 + c2 v^2, (d1 + d3 v^2) v, e0 + e2 v^2."""
     c = coef
     v2 = v * v
-    return np.stack([c[..., _I["a0"]] + 0 * v, c[..., _I["b1"]] * v,
-                     c[..., _I["c0"]] + c[..., _I["c2"]] * v2,
-                     (c[..., _I["d1"]] + c[..., _I["d3"]] * v2) * v,
-                     c[..., _I["e0"]] + c[..., _I["e2"]] * v2], axis=-1)
+    return np.stack([c[..., I["a0"]] + 0 * v, c[..., I["b1"]] * v,
+                     c[..., I["c0"]] + c[..., I["c2"]] * v2,
+                     (c[..., I["d1"]] + c[..., I["d3"]] * v2) * v,
+                     c[..., I["e0"]] + c[..., I["e2"]] * v2], axis=-1)
 
 
 def polynomial_roots(a):
@@ -301,14 +376,14 @@ def polynomial_roots(a):
     return np.sort(roots, axis=-1)
 
 
-def lienard_chipart(coef, v):
+def lienard_chipart(coef, v, I):
     """Pozza (2009) eqs. (3.8)-(3.12): a4 > 0, a3 > 0, a1 > 0 and Delta3 > 0."""
     c = coef
     v2 = v * v
-    a1 = c[..., _I["b1"]] * v
-    a3 = (c[..., _I["d1"]] + c[..., _I["d3"]] * v2) * v
-    a4 = c[..., _I["e0"]] + c[..., _I["e2"]] * v2
-    d3 = v2 * (c[..., _I["r0"]] + v2 * (c[..., _I["r2"]] + v2 * c[..., _I["r4"]]))
+    a1 = c[..., I["b1"]] * v
+    a3 = (c[..., I["d1"]] + c[..., I["d3"]] * v2) * v
+    a4 = c[..., I["e0"]] + c[..., I["e2"]] * v2
+    d3 = v2 * (c[..., I["r0"]] + v2 * (c[..., I["r2"]] + v2 * c[..., I["r4"]]))
     return (a1 > 0) & (a3 > 0) & (a4 > 0) & (d3 > 0)
 
 
@@ -333,13 +408,13 @@ def _quadratic_roots(A, B, C):
     return lo, hi
 
 
-def _squared_cuts(c):
+def _squared_cuts(c, I):
     """Candidate v^2 (rows of ``c`` (n, 11), each (n,), NaN where absent): the two roots of
     r4 x^2 + r2 x + r0 (Delta3 = 0), the root of d1 + d3 x (a3 = 0) and of e0 + e2 x (a4 = 0)."""
-    x1, x2 = _quadratic_roots(c[:, _I["r4"]], c[:, _I["r2"]], c[:, _I["r0"]])
+    x1, x2 = _quadratic_roots(c[:, I["r4"]], c[:, I["r2"]], c[:, I["r0"]])
     with np.errstate(divide="ignore", invalid="ignore"):
-        x3 = np.where(c[:, _I["d3"]] != 0, -c[:, _I["d1"]] / c[:, _I["d3"]], np.nan)
-        x4 = np.where(c[:, _I["e2"]] != 0, -c[:, _I["e0"]] / c[:, _I["e2"]], np.nan)
+        x3 = np.where(c[:, I["d3"]] != 0, -c[:, I["d1"]] / c[:, I["d3"]], np.nan)
+        x4 = np.where(c[:, I["e2"]] != 0, -c[:, I["e0"]] / c[:, I["e2"]], np.nan)
     return x1, x2, x3, x4
 
 
@@ -349,13 +424,13 @@ def _positive_sqrt(x):
         return np.where(x > 0, np.sqrt(np.where(x > 0, x, 0.0)), np.nan)
 
 
-def boundary_speeds(coef):
+def boundary_speeds(coef, I):
     """Weave speeds (n, 2) and capsize speeds (n,) from coefficient rows (see the C header)."""
     c = np.atleast_2d(coef)
-    x1, x2, _, xc = _squared_cuts(c)
+    x1, x2, _, xc = _squared_cuts(c, I)
     capsize = _positive_sqrt(xc)
     weave = np.full((c.shape[0], 2), np.nan)
-    b1, d1, d3 = c[:, _I["b1"]], c[:, _I["d1"]], c[:, _I["d3"]]
+    b1, d1, d3 = c[:, I["b1"]], c[:, I["d1"]], c[:, I["d3"]]
     for x in (x1, x2):
         ok = (x > 0) & (b1 * (d1 + d3 * x) > 0)
         speed = np.where(ok, np.sqrt(np.where(ok, x, 0.0)), np.nan)
@@ -365,7 +440,7 @@ def boundary_speeds(coef):
     return weave, capsize
 
 
-def stable_intervals(coef):
+def stable_intervals(coef, I):
     """Open speed intervals (low, high) on v > 0 where the bicycle is asymptotically stable.
 
     The Lienard-Chipart quantities change sign only at v = 0, the capsize speed, the roots of
@@ -373,7 +448,7 @@ def stable_intervals(coef):
     constant, so one test point per gap decides it. Boundary speeds themselves are marginal,
     not stable, so two stable gaps meeting at a speed stay two intervals. ``high`` may be inf.
     """
-    c = dict(zip(COEFFICIENTS, (float(x) for x in np.asarray(coef, dtype=np.float64))))
+    c = dict(zip(I, (float(x) for x in np.asarray(coef, dtype=np.float64))))
     cuts = [0.0] + sorted({math.sqrt(x) for x in _squared_cuts_one(c)
                            if x > 0 and math.isfinite(x)})
     tests = [0.5 * (a + b) for a, b in zip(cuts[:-1], cuts[1:])] + [2.0 * cuts[-1] + 1.0]
@@ -411,20 +486,20 @@ def _lienard_chipart_one(c, v):
     return a1 > 0 and a3 > 0 and a4 > 0 and d3 > 0
 
 
-def stable_width(coef, vmax):
+def stable_width(coef, vmax, I):
     """Total length of the speed intervals in (0, vmax) where each design (rows of ``coef``) is
     asymptotically stable -- the closed-form cut points of :func:`stable_intervals`,
     vectorized over designs."""
     c = np.atleast_2d(np.asarray(coef, dtype=np.float64))
     n = c.shape[0]
-    cuts = _positive_sqrt(np.stack(_squared_cuts(c), axis=1))
+    cuts = _positive_sqrt(np.stack(_squared_cuts(c, I), axis=1))
     cuts = np.where(cuts < vmax, cuts, np.nan)
     cuts = np.concatenate([np.zeros((n, 1)), np.sort(cuts, axis=1), np.full((n, 1), float(vmax))],
                           axis=1)
     cuts = np.sort(np.where(np.isnan(cuts), vmax, cuts), axis=1)   # NaN -> empty gaps at vmax
     lo, hi = cuts[:, :-1], cuts[:, 1:]
     mid = 0.5 * (lo + hi)
-    ok = lienard_chipart(c[:, None, :], mid) & (hi > lo)
+    ok = lienard_chipart(c[:, None, :], mid, I) & (hi > lo)
     return np.sum(np.where(ok, hi - lo, 0.0), axis=1)
 
 

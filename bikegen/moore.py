@@ -46,12 +46,12 @@ def _rotated(ixx, iyy, izz, ixz, s, c):
 
 def moore_parameters(p):
     """Moore (2012) parameters of benchmark parameters ``p`` (a mapping of the 26 names of
-    ``generated.whipple.PARAMETERS`` to floats or arrays, or a validated Parameters object).
+    ``bikegen.whipple.PARAMETERS`` to floats or arrays, or a validated Parameters object).
 
     Returns a dict name -> float (one design) or array (broadcast shape of ``p``), with the
     names of :data:`NAMES`; units in the module docstring.
     """
-    from generated import whipple   # the 26 names and their validation
+    from bikegen import whipple   # the 26 names and their validation
     P = whipple.parameters(p)
     a = {name: P[name] for name in P.names}
     lam = a["lam"]

@@ -7,6 +7,7 @@ can be reused in loops at no cost.
 """
 
 import difflib
+import functools
 import math
 import os
 import pathlib
@@ -99,12 +100,11 @@ def as_speeds(v, name="v"):
     return _as_real_array(name, v)
 
 
-_OWN_DIRS = tuple(str(pathlib.Path(__file__).resolve().parent.parent / d) + os.sep
-                  for d in ("bikegen", "generated"))
+_OWN_DIRS = (str(pathlib.Path(__file__).resolve().parent) + os.sep,)
 
 
 def _warn_caller(msg):
-    """A UserWarning attributed to the first caller outside bikegen/ and generated/."""
+    """A UserWarning attributed to the first caller outside bikegen (and its generated kernels)."""
     frame, level = sys._getframe(1), 2
     while frame is not None and frame.f_code.co_filename.startswith(_OWN_DIRS):
         frame, level = frame.f_back, level + 1
@@ -262,6 +262,76 @@ def _check_inertia_scalar(label, a_xx, a_yy, a_zz, a_xz, strict):
             if excess > TRIANGLE_TOLERANCE * scale:
                 raise ValueError(msg)
             _warn_caller(msg)
+
+
+def rule_checks(rules):
+    """``checks(arrays)`` for :func:`validate` from a spec's validity rules (derive.modelspec:
+    positive, nonnegative, magnitude_below, inertia), applied in order; built once per model."""
+    steps = []
+    for rule in rules:
+        kind = rule["rule"]
+        if kind in ("positive", "nonnegative"):
+            steps.append(functools.partial(_positive_rule, names=tuple(rule["names"]),
+                                           strict=kind == "positive"))
+        elif kind == "magnitude_below":
+            steps.append(functools.partial(check_magnitude_below, name=rule["name"],
+                                           limit=rule["limit"], message=rule["message"]))
+        elif kind == "inertia":
+            steps.append(functools.partial(_inertia_rule, body=rule["body"],
+                                           components=tuple(rule["components"]),
+                                           strict=rule["strict"]))
+        else:
+            raise ValueError(f"unknown validity rule {kind!r} in the model spec")
+    steps = tuple(steps)
+
+    def checks(arrays):
+        for check in steps:
+            check(arrays)
+    return checks
+
+
+def _positive_rule(arrays, names, strict):
+    check_positive(arrays, names, strict)
+
+
+def _inertia_rule(arrays, body, components, strict):
+    check_inertia(arrays, body, *components, strict=strict)
+
+
+def rule_mask(table, names, rules):
+    """Boolean mask (n,) of the rows of ``table`` (n, len(names)) that pass ``rules`` (the
+    checks of :func:`rule_checks`, vectorized, without raising or warning: a triangle-inequality
+    excess within TRIANGLE_TOLERANCE passes)."""
+    col = {name: table[:, k] for k, name in enumerate(names)}
+    ok = np.ones(table.shape[0], dtype=bool)
+    zero = np.zeros(table.shape[0])
+    for rule in rules:
+        kind = rule["rule"]
+        if kind == "positive":
+            for n in rule["names"]:
+                ok &= col[n] > 0
+        elif kind == "nonnegative":
+            for n in rule["names"]:
+                ok &= col[n] >= 0
+        elif kind == "magnitude_below":
+            ok &= np.abs(col[rule["name"]]) < rule["limit"]
+        elif kind == "inertia":
+            ixx, iyy, izz, ixz = rule["components"]
+            a_xx, a_yy, a_zz = col[ixx], col[iyy], col[izz]
+            a_xz = col[ixz] if ixz else zero
+            mean = 0.5 * (a_xx + a_zz)
+            rad = np.hypot(0.5 * (a_xx - a_zz), a_xz)
+            p1, p2, p3 = mean + rad, mean - rad, a_yy
+            if rule["strict"]:
+                ok &= (p1 > 0) & (p2 > 0) & (p3 > 0)
+            else:
+                ok &= (p1 >= 0) & (p2 >= 0) & (p3 >= 0)
+            scale = np.maximum(np.maximum(p1, p2), p3)
+            excess = np.maximum.reduce([p1 - p2 - p3, p2 - p1 - p3, p3 - p1 - p2])
+            ok &= ~(excess > TRIANGLE_TOLERANCE * scale)
+        else:
+            raise ValueError(f"unknown validity rule {kind!r} in the model spec")
+    return ok
 
 
 _LINE = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*=\s*(\S+?)\s*(?:\+/-\s*(\S+))?\s*$")

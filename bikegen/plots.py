@@ -97,3 +97,54 @@ def roll_steer(t, roll, steer, title=None, path=None):
     if path is not None:
         fig.savefig(path, dpi=130)
     return fig
+
+
+def release_figure(path=None, speeds=(5.0, 3.0), roll_rate=0.5, duration=10.0, backend=None):
+    """The benchmark bicycle (Meijaard et al. 2007) released upright and straight at each speed
+    in ``speeds`` (m/s, rear wheel rate u6 = -v / rR) with roll rate ``roll_rate`` (rad/s), no
+    torques, simulated for ``duration`` s by the nonlinear model (rk45, rtol 1e-10, atol 1e-12,
+    outputs every 10 ms): roll and steer angle (deg) versus time. At 5 m/s the benchmark is
+    self-stable (between the weave speed 4.29 and the capsize speed 6.02 m/s) and the motion
+    decays; at 3 m/s the weave mode is unstable (eigenvalues 1.71 +- 2.32i 1/s) and the bicycle
+    falls: that curve ends, marked with a cross, where |roll| exceeds 60 deg or |steer| 90 deg
+    (or where the integration stops: near the ground the pitch has no solution).
+
+    Returns the matplotlib Figure, saved to ``path`` when given.
+    """
+    from . import whipple_nonlinear as wnl
+    from .nonlinear import KernelError
+    plt = _pyplot()
+    p = wnl.benchmark_parameters()
+    t = np.linspace(0.0, float(duration), int(round(float(duration) * 100)) + 1)
+    fig, axes = plt.subplots(2, 1, figsize=(7.5, 5.5), sharex=True)
+    for v in speeds:
+        q0 = wnl.configuration(p)
+        u0 = np.array([roll_rate, -float(v) / p["rR"], 0.0])
+        try:
+            traj = wnl.simulate(p, q0, u0, t, rtol=1e-10, atol=1e-12, backend=backend)
+        except KernelError as exc:
+            traj = exc.trajectory
+        keep = (np.abs(traj.q[:, 3]) <= np.radians(60.0)) & (np.abs(traj.q[:, 6]) <= np.radians(90.0))
+        n = int(np.argmin(keep)) if not keep.all() else keep.size
+        tt, roll, steer = traj.t[:n], np.degrees(traj.q[:n, 3]), np.degrees(traj.q[:n, 6])
+        fell = n < t.size
+        lab = f"v = {v:g} m/s" + (f" (falls, t = {tt[-1]:.2f} s)" if fell and n else "")
+        line = axes[0].plot(tt, roll, lw=1.5, label=lab)[0]
+        axes[1].plot(tt, steer, lw=1.5, color=line.get_color(), label=lab)
+        if fell and n:
+            axes[0].plot(tt[-1], roll[-1], "x", color=line.get_color())
+            axes[1].plot(tt[-1], steer[-1], "x", color=line.get_color())
+    axes[0].set_ylabel("roll q4 (deg)")
+    axes[1].set_ylabel("steer q7 (deg)")
+    axes[1].set_xlabel("time (s)")
+    axes[1].set_xlim(0.0, float(duration))
+    for ax in axes:
+        ax.axhline(0.0, color="0.6", lw=0.8)
+        ax.grid(True, lw=0.4, alpha=0.5)
+        ax.legend(loc="upper right", fontsize=9)
+    axes[0].set_title(f"Benchmark bicycle released with roll rate {roll_rate:g} rad/s "
+                      "(nonlinear Whipple model)", fontsize=10)
+    fig.tight_layout()
+    if path is not None:
+        fig.savefig(path, dpi=120)
+    return fig

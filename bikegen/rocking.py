@@ -35,14 +35,14 @@ SEC5_GAIN = 2.3
 
 def _default_parameters(p):
     if p is None:
-        from generated import plant
+        from bikegen import plant
         return plant.nominal_parameters()
     return dict(p)
 
 
 def plant_stepper(p=None, backend=None):
     """step(x, u, dt) of the generated plant (RK4, u held) with parameters ``p``."""
-    from generated import plant
+    from bikegen import plant
     P = plant.parameters(_default_parameters(p))
 
     def step(x, u, dt):
@@ -213,7 +213,7 @@ def rocking_closed_loop(p=None, v_re=0.0, phi_e=FIG8["phi_e"], k=SEC4["k"],
 
 
 def _generated_jacobians():
-    from generated import plant
+    from bikegen import plant
     return plant.jacobians
 
 

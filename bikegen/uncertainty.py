@@ -37,7 +37,6 @@ import warnings
 import numpy as np
 
 from . import params as _params
-from . import sensitivity as _sens
 
 #: Quantities reported: the lowest weave speed, the capsize speed and the stable width (m/s).
 QUANTITIES = ("weave", "capsize", "width")
@@ -46,34 +45,15 @@ _BLOCK = 1 << 17
 
 
 def _whipple():
-    from generated import whipple
+    from bikegen import whipple
     return whipple
 
 
 def valid_mask(table, names):
-    """Boolean mask (n,) of the rows of ``table`` (n, 26) that pass the physical checks of
-    ``whipple.parameters`` (vectorized, without raising; det M is checked separately)."""
-    col = {name: table[:, k] for k, name in enumerate(names)}
-    ok = np.ones(table.shape[0], dtype=bool)
-    for n in ("w", "rR", "rF", "mB", "mH"):
-        ok &= col[n] > 0
-    for n in ("g", "mR", "mF", "IRxx", "IRyy", "IFxx", "IFyy"):
-        ok &= col[n] >= 0
-    ok &= np.abs(col["lam"]) < np.pi / 2
-    zero = np.zeros(table.shape[0])
-    for ixx, iyy, izz, ixz in (("IRxx", "IRyy", "IRxx", None), ("IFxx", "IFyy", "IFxx", None),
-                               ("IBxx", "IByy", "IBzz", "IBxz"),
-                               ("IHxx", "IHyy", "IHzz", "IHxz")):
-        a_xx, a_yy, a_zz = col[ixx], col[iyy], col[izz]
-        a_xz = col[ixz] if ixz else zero
-        mean = 0.5 * (a_xx + a_zz)
-        rad = np.hypot(0.5 * (a_xx - a_zz), a_xz)
-        p1, p2, p3 = mean + rad, mean - rad, a_yy
-        ok &= (p1 >= 0) & (p2 >= 0) & (p3 >= 0)
-        scale = np.maximum(np.maximum(p1, p2), p3)
-        excess = np.maximum.reduce([p1 - p2 - p3, p2 - p1 - p3, p3 - p1 - p2])
-        ok &= ~(excess > _params.TRIANGLE_TOLERANCE * scale)
-    return ok
+    """Boolean mask (n,) of the rows of ``table`` (n, 26) that pass the validity rules of
+    ``whipple.parameters`` (the model spec's rules, vectorized, without raising; det M is
+    checked separately)."""
+    return _params.rule_mask(table, names, _whipple()._MODEL.spec["rules"])
 
 
 def _evaluate(table, names, backend):
@@ -82,8 +62,7 @@ def _evaluate(table, names, backend):
     wh = _whipple()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")           # triangle-inequality warnings of samples
-        P = _params.validate({n: table[:, k] for k, n in enumerate(names)}, wh.PARAMETERS,
-                             wh._checks)
+        P = wh.parameters({n: table[:, k] for k, n in enumerate(names)})
     M = wh.canonical(P, backend=backend)[0]
     detM = M[..., 0, 0] * M[..., 1, 1] - M[..., 0, 1] * M[..., 1, 0]
     good = detM > 0
@@ -129,7 +108,7 @@ def linear(values, uncertainties, backend=None):
     u = _as_vector(uncertainties, names, "uncertainties")
     if (u < 0).any():
         raise ValueError(f"uncertainties: parameter {names[int(np.argmax(u < 0))]!r} is negative")
-    s = _sens.sensitivities(dict(zip(names, mu)), backend=backend)
+    s = wh.sensitivities(dict(zip(names, mu)), backend=backend)
     grads = {"weave": s["weave"][0], "capsize": s["capsize"][0]}
     grads["width"] = grads["capsize"] - grads["weave"]
     speeds = {"weave": s["weave_speed"][0], "capsize": s["capsize_speed"][0]}

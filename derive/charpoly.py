@@ -22,7 +22,7 @@ tilde-Delta_4, eq. 3.12), and Delta3 = v^2 (r4 v^4 + r2 v^2 + r0) (App. B).
 
 import sympy as sp
 
-from . import parameters as par
+from .models import whipple as par
 
 #: Names of the per-design coefficients, in the order the kernels store them.
 COEFFICIENTS = ("a0", "b1", "c0", "c2", "d1", "d3", "e0", "e2", "r0", "r2", "r4")

@@ -1,9 +1,13 @@
 """The code generator behind ``make derive``.
 
-derive (SymPy: derive.whipple -> derive.linearize -> derive.charpoly)
-  -> expressions (CasADi SX, derive.sx)
+models (derive.models: one module per model, its declaration and its SymPy derivation)
+  -> analyses (derive.analyses: linear, sensitivity, nonlinear, state; CasADi SX, derive.sx)
   -> codegen (derive.printer + Jinja2 templates in templates/)
-  -> generated/ (C99 and numpy kernels).
+  -> generated/ (C99 and numpy kernels, and per model ``<model>.spec.json``, the facts the
+     runtime reads: parameters, rules, layouts, entry points, error codes).
+
+Targets are ``<model>.<analysis>`` for every analysis every registered model declares, and
+``claims`` (the claims ledger).
 
 Everything is rendered into a fresh temporary directory beside ``generated/`` and swapped in
 only when complete, so an interrupted run leaves the previous ``generated/`` intact. Output is
@@ -11,8 +15,8 @@ deterministic: no timestamps, sorted iteration, SymPy's canonical argument order
 
 Two stages, each cached (``make derive`` runs them as two Make rules):
 
-1. expressions: each target's ``files()`` -- the derivation, the CasADi functions and their
-   printed statements, the claims ledger -- pickled to ``build/expressions/<target>.pickle``
+1. expressions: each target's files, spec and banner sources -- the derivation, the CasADi
+   functions and their printed statements, the claims ledger -- pickled to ``build/expressions/<target>.pickle``
    under a key made of the bytes of every file in ``derive/`` and the toolchain versions; a
    cache whose key does not match is never used;
 2. render: the Jinja2 templates applied to those contexts.
@@ -40,7 +44,6 @@ import casadi as ca
 import jinja2
 import sympy as sp
 
-from . import printer
 from .progress import step
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
@@ -57,38 +60,32 @@ def banner(template, sources, comment="C"):
             f"from {', '.join(sources)} with template templates/{template}; regenerate with `make derive`.")
 
 
-#: Code-generation targets: modules with ``SOURCES`` (derivation modules, for the banner) and
-#: ``files()`` -> {path relative to generated/: (template relative to templates/, context)}.
-TARGETS = (
-    "derive.target_whipple",
-    "derive.target_plant",
-    "derive.target_claims",
-    "derive.target_nonlinear",
-    "derive.target_whipple_sensitivity",
-)
+#: The claims ledger's target (the other targets are ``<model>.<analysis>``, from the registry).
+CLAIMS = "claims"
 
 
-def program(fn, backend, doc, inputs=None, outputs=None):
-    """Print CasADi Function ``fn`` for a template (the C kernels are laid out by the macro in
-    templates/c/kernel.j2).
+def targets():
+    """Every code-generation target, in order: ``<model>.<analysis>`` for each analysis each
+    model of ``derive.models`` declares, then the claims ledger."""
+    from . import models
+    out = []
+    for name in models.MODELS:
+        out.extend(f"{name}.{analysis}" for analysis in models.load(name).MODEL.analyses)
+    return out + [CLAIMS]
 
-    C reads ``in<i>[k]`` and writes ``out<i>[k]``; ``c_parameters`` is the kernel's parameter
-    list and ``void_inputs`` the inputs its statements never read (cast to void, for -Wextra).
-    numpy reads ``inputs[i]`` and writes ``outputs[i]`` (format strings with ``{k}``; default
-    ``p[{k}]`` and ``out[{k}]``)."""
-    if backend == "c":
-        prog = printer.print_function(fn, "c")
-        prog.c_parameters = ([f"const double *restrict in{i}" for i in range(fn.n_in())]
-                             + [f"double *restrict out{i}" for i in range(fn.n_out())])
-        prog.void_inputs = [f"in{i}" for i in range(fn.n_in())
-                            if not any(f"in{i}[" in s for s in prog.statements)]
-    else:
-        prog = printer.print_function(fn, "numpy", inputs=inputs or ["p[{k}]"],
-                                      outputs=outputs or ["out[{k}]"])
-    prog.doc = doc
-    prog.work_declaration = ", ".join(f"w{k}" for k in range(max(prog.n_work, 1)))
-    prog.n_instructions = fn.n_instructions()
-    return prog
+
+def _derive_target(name):
+    """Stage 1 of one target, uncached: {files, sources, spec, model_spec}."""
+    if name == CLAIMS:
+        from . import target_claims
+        return {"files": target_claims.files(), "sources": list(target_claims.SOURCES),
+                "spec": None, "model_spec": None}
+    from . import analyses, models
+    model_name, analysis = name.split(".")
+    module = models.load(model_name)
+    out = analyses.load(analysis).derive(module)
+    return {"files": out.files, "sources": list(out.sources), "spec": out.spec,
+            "model_spec": module.MODEL.spec()}
 
 
 def _json_filter(data, banner):
@@ -122,13 +119,16 @@ def _atomic_write_bytes(path, data):
             os.unlink(tmp)
 
 
+_ENTRY = ("files", "sources", "spec", "model_spec")
+
+
 def _load_cached(name, key):
     """The cache entry of target ``name`` ({key, files, sources}) when it was written under
     ``key``; None when it is missing, partial, from another version or under another key."""
     try:
         with open(CACHE / f"{name}.pickle", "rb") as fh:
             cached = pickle.load(fh)
-        if cached.get("key") == key and "files" in cached and "sources" in cached:
+        if cached.get("key") == key and all(k in cached for k in _ENTRY):
             return cached
     except (OSError, EOFError, pickle.UnpicklingError, AttributeError, ImportError,
             KeyError, TypeError):
@@ -137,9 +137,9 @@ def _load_cached(name, key):
 
 
 def expressions(name, key=None, use_cache=True):
-    """Stage 1 for target ``name``: {path: (template, context)} and the target's SOURCES, from
-    the cache when its key matches, else derived (and cached when ``use_cache``)."""
-    import importlib
+    """Stage 1 for target ``name``: {files, sources, spec, model_spec} (see
+    :func:`_derive_target`), from the cache when its key matches, else derived (and cached
+    when ``use_cache``)."""
     path = CACHE / f"{name}.pickle"
     if use_cache:
         key = key or derivation_key()
@@ -147,25 +147,24 @@ def expressions(name, key=None, use_cache=True):
         if cached is not None:
             print(f"expressions of {name}: cached ({os.path.relpath(path, ROOT)})",
                   file=sys.stderr)
-            return cached["files"], cached["sources"]
-    target = importlib.import_module(name)
-    files, sources = target.files(), list(target.SOURCES)
+            return {k: cached[k] for k in _ENTRY}
+    entry = _derive_target(name)
     if use_cache:
-        _atomic_write_bytes(path, pickle.dumps({"key": key, "files": files, "sources": sources},
+        _atomic_write_bytes(path, pickle.dumps({"key": key, **entry},
                                                protocol=pickle.HIGHEST_PROTOCOL))
-    return files, sources
+    return entry
 
 
 def derive_targets(names, key=None, use_cache=True):
-    """Stage 1 for the targets ``names``, in order: [(files, sources)]. When the claims ledger
+    """Stage 1 for the targets ``names``, in order: [entry]. When the claims ledger
     must be derived and there is a second CPU, the checks of the documents that need none of
     the Whipple derivation (derive.claims.INDEPENDENT) run in a worker process meanwhile."""
     import concurrent.futures
     import multiprocessing
     key = key or (derivation_key() if use_cache else None)
     pool = None
-    if ("derive.target_claims" in names and (os.cpu_count() or 1) > 1
-            and not (use_cache and _load_cached("derive.target_claims", key) is not None)):
+    if (CLAIMS in names and (os.cpu_count() or 1) > 1
+            and not (use_cache and _load_cached(CLAIMS, key) is not None)):
         from . import claims
         pool = concurrent.futures.ProcessPoolExecutor(
             1, mp_context=multiprocessing.get_context("spawn"))
@@ -182,19 +181,39 @@ def derive_targets(names, key=None, use_cache=True):
 
 def render_all(out_dir, only=None, use_cache=True):
     """Derive (or load from the cache) and render the generated files of every target (or of
-    the targets in ``only``) into ``out_dir``."""
+    the targets in ``only``) into ``out_dir``: each target's files, each model's
+    ``<model>.spec.json`` (the declaration with every analysis's part) and ``models.json`` (the
+    registry)."""
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(TEMPLATES)),
                              undefined=jinja2.StrictUndefined, keep_trailing_newline=True,
                              autoescape=False)
     env.filters["json"] = _json_filter
     key = derivation_key() if use_cache else None
-    files = {}
-    names = [name for name in TARGETS if only is None or name in only]
-    for target_files, sources in derive_targets(names, key, use_cache):
-        for rel, (template, context) in target_files.items():
+    files, specs, spec_sources = {}, {}, {}
+    names = [name for name in targets() if only is None or name in only]
+    for name, entry in zip(names, derive_targets(names, key, use_cache)):
+        for rel, (template, context) in entry["files"].items():
             if rel in files:
                 raise ValueError(f"{rel} is generated by two targets")
-            files[rel] = (template, context, sources)
+            files[rel] = (template, context, entry["sources"])
+        if entry["model_spec"] is not None:
+            model, analysis = name.split(".")
+            spec = specs.setdefault(model, entry["model_spec"])
+            spec["analyses"][analysis].update(entry["spec"])
+            spec_sources.setdefault(model, []).extend(
+                s for s in entry["sources"] if s not in spec_sources.get(model, []))
+    complete = {m: s for m, s in specs.items()
+                if all(f"{m}.{a}" in names for a in s["analyses"])}
+    if only is None:
+        files["__init__.py"] = ("python/__init__.py.j2", {"specs": specs},
+                                ["derive/models/__init__.py"])
+        registry = {"models": {m: {"title": s["title"],
+                                   "analyses": {a: d["module"] for a, d in s["analyses"].items()}}
+                               for m, s in specs.items()}}
+        files["models.json"] = ("spec/models.json.j2", {"data": registry},
+                                ["derive/models/__init__.py"])
+    for model, spec in complete.items():
+        files[f"{model}.spec.json"] = ("spec/spec.json.j2", {"data": spec}, spec_sources[model])
     with step("render templates"):
         for rel, (template, context, sources) in sorted(files.items()):
             text = env.get_template(template).render(banner=banner(template, sources), **context)
@@ -241,7 +260,7 @@ def main(argv=None):
     ap.add_argument("--out", default=str(ROOT / "generated"))
     ap.add_argument("--check", action="store_true")
     ap.add_argument("--only", action="append", metavar="TARGET",
-                    help="re-render only this target (e.g. derive.target_whipple), keeping the "
+                    help="re-render only this target (e.g. whipple.linear), keeping the "
                          "other files of --out; for development, may be repeated")
     ap.add_argument("--no-cache", action="store_true",
                     help="derive from scratch: neither read nor write build/expressions/")
@@ -249,16 +268,17 @@ def main(argv=None):
                     help="run the expression stage only (fills build/expressions/)")
     args = ap.parse_args(argv)
     if args.expressions:
-        derive_targets(list(TARGETS), derivation_key())
+        derive_targets(targets(), derivation_key())
         return 0
     target = pathlib.Path(args.out).resolve()
     _recover(target)
     tmp = pathlib.Path(tempfile.mkdtemp(prefix=".generated-", dir=target.parent))
     try:
         if args.only:
-            unknown = [t for t in args.only if t not in TARGETS]
+            known = targets()
+            unknown = [t for t in args.only if t not in known]
             if unknown:
-                ap.error(f"unknown target(s) {unknown}; known: {list(TARGETS)}")
+                ap.error(f"unknown target(s) {unknown}; known: {known}")
             if target.exists():
                 shutil.copytree(target, tmp, dirs_exist_ok=True,
                                 ignore=shutil.ignore_patterns("__pycache__"))

@@ -45,7 +45,7 @@ Derivations (all in :func:`parameters`):
 
 import sympy as sp
 
-from . import parameters as par
+from .models import whipple as par
 from .references import pozza2009 as pz
 
 B = par.BY_NAME

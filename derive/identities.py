@@ -16,7 +16,7 @@ import random
 
 import sympy as sp
 
-from . import parameters as par
+from .models import whipple as par
 
 S, Co = sp.symbols("S_lam C_lam", real=True)
 _lam = par.BY_NAME["lam"]

@@ -99,3 +99,26 @@ def print_function(fn, backend, inputs=None, outputs=None):
         output_names=[fn.name_out(i) for i in range(n_out)],
         statements=lines,
     )
+
+
+def program(fn, backend, doc, inputs=None, outputs=None):
+    """Print CasADi Function ``fn`` for a template (the C kernels are laid out by the macro in
+    templates/c/kernel.j2).
+
+    C reads ``in<i>[k]`` and writes ``out<i>[k]``; ``c_parameters`` is the kernel's parameter
+    list and ``void_inputs`` the inputs its statements never read (cast to void, for -Wextra).
+    numpy reads ``inputs[i]`` and writes ``outputs[i]`` (format strings with ``{k}``; default
+    ``p[{k}]`` and ``out[{k}]``)."""
+    if backend == "c":
+        prog = print_function(fn, "c")
+        prog.c_parameters = ([f"const double *restrict in{i}" for i in range(fn.n_in())]
+                             + [f"double *restrict out{i}" for i in range(fn.n_out())])
+        prog.void_inputs = [f"in{i}" for i in range(fn.n_in())
+                            if not any(f"in{i}[" in s for s in prog.statements)]
+    else:
+        prog = print_function(fn, "numpy", inputs=inputs or ["p[{k}]"],
+                              outputs=outputs or ["out[{k}]"])
+    prog.doc = doc
+    prog.work_declaration = ", ".join(f"w{k}" for k in range(max(prog.n_work, 1)))
+    prog.n_instructions = fn.n_instructions()
+    return prog

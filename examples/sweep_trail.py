@@ -1,7 +1,7 @@
 """Sweep 400 trails x 500 speeds of the benchmark bicycle and plot where it is self-stable."""
 import numpy as np
 import matplotlib.pyplot as plt
-from generated import whipple
+from bikegen import whipple
 
 p = {k: np.full((400, 1), v) for k, v in whipple.benchmark_parameters().items()}
 p["c"] = np.linspace(-0.05, 0.25, 400)[:, None]            # trail, m

@@ -8,7 +8,7 @@ import pathlib
 import numpy as np
 import pytest
 
-from generated import whipple
+from bikegen import whipple
 
 BACKENDS = ["c", "numpy"]
 SHARED = pathlib.Path(__file__).resolve().parents[2] / "shared" / "reference"

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from bicycles import random_bicycle
-from generated import whipple, whipple_nonlinear
+from bikegen import whipple, whipple_nonlinear
 
 pytestmark = pytest.mark.skipif(whipple.backend() != "c", reason="the fast paths are C only")
 
@@ -120,7 +120,7 @@ def test_scalar_validation_of_plain_numbers():
 
 
 def test_plant_step_length_errors_read_the_same_on_both_paths():
-    from generated import plant
+    from bikegen import plant
     P = plant.parameters(plant.nominal_parameters())
     x, u = np.array([0.05, 0.0, 0.2, 0.5]), np.array([0.1, -0.2])
     assert np.array_equal(plant.rk4_step(x, u, P, 0.01), plant.rk4_step(x, u, P, np.array(0.01)))
@@ -234,7 +234,7 @@ def test_one_design_stable_intervals_use_the_same_cuts_as_the_vectorized_code():
     rng = random.Random(8)
     rows = [whipple.coefficients(p) for p in _designs(60)]
     base = np.array(whipple.coefficients(whipple.benchmark_parameters()))
-    I = {n: k for k, n in enumerate(linear.COEFFICIENTS)}
+    I = {n: k for k, n in enumerate(whipple.COEFFICIENTS)}
     for changes in ({"r4": 0.0}, {"r4": 0.0, "r2": 0.0}, {"r0": 1e9}, {"r2": 0.0, "r0": 0.0},
                     {"d3": 0.0}, {"e2": 0.0}, {"d1": -5.0}, {"e0": -1.0}):
         row = base.copy()
@@ -242,13 +242,14 @@ def test_one_design_stable_intervals_use_the_same_cuts_as_the_vectorized_code():
             row[I[k]] = val
         rows.append(row)
     for row in rows:
-        c = dict(zip(linear.COEFFICIENTS, (float(x) for x in row)))
-        vec = np.stack(linear._squared_cuts(row[None, :]), axis=1)[0]
+        c = dict(zip(whipple.COEFFICIENTS, (float(x) for x in row)))
+        vec = np.stack(linear._squared_cuts(row[None, :], I), axis=1)[0]
         assert sorted(x for x in vec if np.isfinite(x)) == sorted(linear._squared_cuts_one(c))
         for v in [rng.uniform(0.0, 20.0) for _ in range(20)]:
-            assert bool(linear.lienard_chipart(row, np.array(v))) == linear._lienard_chipart_one(c, v)
-        width = linear.stable_width(row[None, :], 30.0)[0]
-        want = sum(min(hi, 30.0) - lo for lo, hi in linear.stable_intervals(row) if lo < 30.0)
+            assert bool(linear.lienard_chipart(row, np.array(v), I)) == \
+                linear._lienard_chipart_one(c, v)
+        width = linear.stable_width(row[None, :], 30.0, I)[0]
+        want = sum(min(hi, 30.0) - lo for lo, hi in linear.stable_intervals(row, I) if lo < 30.0)
         assert width == pytest.approx(want, abs=1e-9)
 
 
@@ -256,7 +257,7 @@ def test_plant_single_state_equals_general_path():
     """One plant state and input as float64 vectors take a short path (bikegen.plant
     _one_state); results are the general path's bits, and bad states are still refused with
     the general path's words."""
-    from generated import plant
+    from bikegen import plant
     rng = np.random.default_rng(3)
     P = plant.parameters(plant.nominal_parameters())
     for _ in range(20):

@@ -12,10 +12,10 @@ import pytest
 sp = pytest.importorskip("sympy")
 control = pytest.importorskip("control")
 
-from derive import plant as model  # noqa: E402
+from derive.models import plant as model  # noqa: E402
 from derive.claims import paper  # noqa: E402
 from derive.references import chidzonga_eitelberg as R  # noqa: E402
-from generated import plant  # noqa: E402
+from bikegen import plant  # noqa: E402
 from bikegen import rocking  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]

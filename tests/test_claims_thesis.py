@@ -13,7 +13,8 @@ import sympy as sp
 from hypothesis import given, settings, strategies as st
 
 from bicycles import random_bicycle
-from derive import charpoly, hand, identities, parameters as par
+from derive import charpoly, hand, identities
+from derive.models import whipple as par
 from derive.claims import thesis
 from derive.references import pozza2009 as pz
 
@@ -123,7 +124,7 @@ def test_chapter1_tangent_coordinates(ledger):
     q_e = {qi: 0 for qi in m.q}
     q_e[m.q[4]] = B["lam"]
     A = m.constraint_matrix.xreplace(q_e).applyfunc(sp.trigsimp)
-    from derive import whipple
+    from derive.models import whipple
     assert A.extract(list(range(5)), list(whipple.DEPENDENT)).rank() == 5
     assert A[:, 3].is_zero_matrix            # the roll rate is in no contact constraint
     assert verdict_of(ledger, "thesis:1.3-tangent-coordinates") == "typo"
@@ -352,7 +353,7 @@ def test_section312_speed_structure(linearized, ledger):
 
 @pytest.mark.derive
 def test_section312_unstable_at_rest(ledger):
-    from generated import whipple
+    from bikegen import whipple
     rng = random.Random(3)
     for p in [whipple.benchmark_parameters()] + [random_bicycle(rng) for _ in range(10)]:
         assert whipple.eigenvalues(p, 1e-9).real.max() > 0.1
@@ -360,7 +361,7 @@ def test_section312_unstable_at_rest(ledger):
 
 
 def _boundary_bicycles():
-    from generated import whipple
+    from bikegen import whipple
     rng = random.Random(12)
     return [whipple.benchmark_parameters()] + [random_bicycle(rng) for _ in range(6)]
 
@@ -370,7 +371,7 @@ def test_section312_crossings(ledger):
     """At every closed-form boundary (epsilon = 0 or tilde Delta_4 = 0 with a1 a3 > 0) an eigenvalue
     is on the imaginary axis (1e-6 1/s), and every change of stability on a fine speed scan lies
     within two grid steps of a closed-form boundary."""
-    from generated import whipple
+    from bikegen import whipple
     w, p, q, al = sp.symbols("w p q alpha", positive=True)
     s = sp.Symbol("s")
     coeffs = sp.Poly(sp.expand(al * (s**2 + w**2) * (s**2 + p * s + q)), s).all_coeffs()
@@ -394,7 +395,7 @@ def test_section312_crossings(ledger):
 def test_section312_sign_changes(ledger):
     """On random bicycles, for V > 0: epsilon changes sign at most once, tilde Delta_4 at most
     twice, and stability at most three times (scan 0.01..30 m/s)."""
-    from generated import whipple
+    from bikegen import whipple
     rng = random.Random(8)
     speeds = np.linspace(0.01, 30.0, 3000)
     for _ in range(30):
@@ -481,7 +482,7 @@ def test_appendix_B_hurwitz(linearized, ledger):
     d3 = pol[1] * pol[2] * pol[3] - pol[0] * pol[3]**2 - pol[4] * pol[1]**2
     assert sp.expand(d3 - V**2 * (r4 * V**4 + r2 * V**2 + r0)) == 0
     # and against the generated kernel's r0, r2, r4 at the benchmark (1e-10 relative)
-    from generated import whipple
+    from bikegen import whipple
     k = whipple.coefficients(whipple.benchmark_parameters())
     vals = dict(zip(charpoly.COEFFICIENTS, k))
     sub = {s_: vals[s_.name] for s_ in sy}
@@ -607,7 +608,7 @@ def test_bikegen_thesis_matrices_match_kernels():
     """App. A from Hand's parameters (bikegen.hand) equals S (M, v C1, g K0 + v^2 K2) S of the
     generated kernel at random bicycles and speeds (1e-10 relative)."""
     from bikegen import hand as rt
-    from generated import whipple
+    from bikegen import whipple
     rng = random.Random(22)
     S = np.diag([1.0, -1.0])
     for _ in range(10):

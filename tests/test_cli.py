@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from bicycles import random_bicycle, stack
-from bikegen import cli, linear
-from generated import whipple
+from bikegen import cli
+from bikegen import whipple
 
 
 def run(capsys, *argv):
@@ -49,7 +49,7 @@ def test_stable_width_matches_the_intervals():
     rng = random.Random(4)
     designs = [random_bicycle(rng) for _ in range(200)]
     coef = whipple.coefficients(stack(designs))
-    width = linear.stable_width(coef, 10.0)
+    width = whipple.stable_width(coef, 10.0)
     for k, p in enumerate(designs):
         want = sum(max(0.0, min(hi, 10.0) - lo) for lo, hi in whipple.boundaries(p)["stable"]
                    if lo < 10.0)
@@ -81,7 +81,7 @@ def test_simulate_command(capsys, tmp_path):
 
 
 def test_claims_command(capsys):
-    import generated
+    from bikegen import generated
     import pathlib
     rc, out, _ = run(capsys, "claims")
     assert rc == 0

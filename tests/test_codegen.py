@@ -29,13 +29,13 @@ def test_generated_is_not_stale(tmp_path, linearized, monkeypatch, capsys):
     codegen.render_all(out)
     assert codegen.same_tree(out, ROOT / "generated")
     assert sorted(p.name for p in (tmp_path / "expressions").iterdir()) == sorted(
-        f"{name}.pickle" for name in codegen.TARGETS)
+        f"{name}.pickle" for name in codegen.targets())
     capsys.readouterr()
     again = tmp_path / "again"
     again.mkdir()
     codegen.render_all(again)
     err = capsys.readouterr().err
-    assert all(f"expressions of {name}: cached" in err for name in codegen.TARGETS), err
+    assert all(f"expressions of {name}: cached" in err for name in codegen.targets()), err
     assert codegen.same_tree(again, ROOT / "generated")
 
 
@@ -62,26 +62,28 @@ def test_derivation_key_follows_every_byte_of_derive(tmp_path, monkeypatch):
 def test_expression_cache_hits_misses_and_survives_corruption(tmp_path, monkeypatch):
     """A cached target is used only under its key; a stale, truncated or foreign pickle is
     re-derived, never trusted."""
-    import sys
-    import types
     from derive import codegen
     calls = []
-    fake = types.ModuleType("fake_target")
-    fake.SOURCES = ["derive/fake.py"]
-    fake.files = lambda: calls.append(1) or {"x.txt": ("t.j2", {"n": len(calls)})}
-    monkeypatch.setitem(sys.modules, "fake_target", fake)
+
+    def derive(name):
+        calls.append(name)
+        return {"files": {"x.txt": ("t.j2", {"n": len(calls)})}, "sources": ["derive/fake.py"],
+                "spec": {"n": len(calls)}, "model_spec": None}
+    monkeypatch.setattr(codegen, "_derive_target", derive)
     monkeypatch.setattr(codegen, "CACHE", tmp_path)
     first = codegen.expressions("fake_target", key="k1")
-    assert calls == [1] and first == ({"x.txt": ("t.j2", {"n": 1})}, ["derive/fake.py"])
-    assert codegen.expressions("fake_target", key="k1") == first and calls == [1]
-    assert codegen.expressions("fake_target", key="k2")[0]["x.txt"][1] == {"n": 2}
+    assert calls == ["fake_target"] and first == {
+        "files": {"x.txt": ("t.j2", {"n": 1})}, "sources": ["derive/fake.py"],
+        "spec": {"n": 1}, "model_spec": None}
+    assert codegen.expressions("fake_target", key="k1") == first and len(calls) == 1
+    assert codegen.expressions("fake_target", key="k2")["files"]["x.txt"][1] == {"n": 2}
     pickle_path = tmp_path / "fake_target.pickle"
     pickle_path.write_bytes(pickle_path.read_bytes()[:10])
-    assert codegen.expressions("fake_target", key="k2")[0]["x.txt"][1] == {"n": 3}
+    assert codegen.expressions("fake_target", key="k2")["files"]["x.txt"][1] == {"n": 3}
     pickle_path.write_bytes(b"not a pickle at all")
-    assert codegen.expressions("fake_target", key="k2")[0]["x.txt"][1] == {"n": 4}
-    assert codegen.expressions("fake_target", use_cache=False)[0]["x.txt"][1] == {"n": 5}
-    assert codegen.expressions("fake_target", key="k2")[0]["x.txt"][1] == {"n": 4}
+    assert codegen.expressions("fake_target", key="k2")["files"]["x.txt"][1] == {"n": 4}
+    assert codegen.expressions("fake_target", use_cache=False)["files"]["x.txt"][1] == {"n": 5}
+    assert codegen.expressions("fake_target", key="k2")["files"]["x.txt"][1] == {"n": 4}
     assert [p.name for p in tmp_path.iterdir()] == ["fake_target.pickle"]   # no temp files
 
 

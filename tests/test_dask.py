@@ -10,7 +10,7 @@ dask = pytest.importorskip("dask")
 distributed = pytest.importorskip("distributed")
 
 from bikegen import dask_sweep  # noqa: E402
-from generated import whipple  # noqa: E402
+from bikegen import whipple  # noqa: E402
 
 BASE = whipple.benchmark_parameters()
 AXES = {"c": np.linspace(-0.02, 0.2, 23), "lam": np.linspace(0.05, 0.6, 11),

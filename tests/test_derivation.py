@@ -6,7 +6,8 @@ import random
 import pytest
 import sympy as sp
 
-from derive import charpoly, identities, parameters
+from derive import charpoly, identities
+from derive.models import whipple as parameters
 from derive.references import meijaard2007
 
 pytestmark = pytest.mark.derive
@@ -127,7 +128,7 @@ def test_generated_kernels_match_the_derivation(linearized):
     """The generated numpy kernel (SymPy -> CasADi -> printer -> template) evaluates the
     derived expressions: compared with SymPy's own evaluation at random designs, 1e-13 relative."""
     import numpy as np
-    from generated import whipple
+    from bikegen import whipple
 
     from bicycles import random_bicycle
 

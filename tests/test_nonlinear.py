@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 
 from bicycles import random_bicycle
-from generated import whipple
-from generated import whipple_nonlinear as wnl
+from bikegen import whipple
+from bikegen import whipple_nonlinear as wnl
 from bikegen import nonlinear
 
 DATA = pathlib.Path(__file__).resolve().parent / "data"
@@ -243,8 +243,8 @@ def _fd_state_matrix(p, v, backend="c", step=1e-6):
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_finite_difference_linearization_reproduces_the_linear_model(backend):
     """The state matrix from central differences (step 1e-6) of state_derivatives equals
-    generated.whipple.state_space to 1e-9 relative to its largest entry (observed: 3e-12), and
-    its eigenvalues equal generated.whipple.eigenvalues to 1e-9 relative to the spectral radius;
+    bikegen.whipple.state_space to 1e-9 relative to its largest entry (observed: 3e-12), and
+    its eigenvalues equal bikegen.whipple.eigenvalues to 1e-9 relative to the spectral radius;
     benchmark and random bicycles at 1, 3, 5 and 8 m/s."""
     for p in _bikes(3 if backend == "c" else 1):
         for v in (1.0, 3.0, 5.0, 8.0):
@@ -467,7 +467,7 @@ def test_integrator_limits_are_reported():
 def test_release_figure(tmp_path):
     pytest.importorskip("matplotlib")
     path = tmp_path / "release.png"
-    fig = nonlinear.release_figure(path, duration=4.0)
+    fig = wnl.release_figure(path, duration=4.0)
     assert path.stat().st_size > 10000
     lines = fig.axes[0].get_lines()
     stable = [ln for ln in lines if ln.get_label().startswith("v = 5")][0]
@@ -480,7 +480,7 @@ def test_release_figure(tmp_path):
 def test_fast_single_state_rhs_equals_state_derivatives():
     """whipple_nonlinear.rhs(p) gives bit-identical results to state_derivatives, keeps no
     state between calls, and still rejects non-finite input."""
-    import generated.whipple_nonlinear as wn
+    from bikegen import whipple_nonlinear as wn
     p = wn.parameters(wn.benchmark_parameters())
     f = wn.rhs(p, torques=[0.0, 0.1, -0.2])
     rng = np.random.default_rng(3)

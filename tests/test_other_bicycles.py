@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from bicycles import random_bicycle, stack
-from generated import whipple
+from bikegen import whipple
 
 BACKENDS = ["c", "numpy"]
 

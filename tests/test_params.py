@@ -7,7 +7,7 @@ import warnings
 import numpy as np
 import pytest
 
-from generated import whipple
+from bikegen import whipple
 
 DATA = pathlib.Path(__file__).resolve().parents[1] / "bikegen" / "data" / "bicycles"
 

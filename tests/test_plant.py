@@ -7,11 +7,11 @@ import math
 import numpy as np
 import pytest
 
-from generated import plant
+from bikegen import plant
 
 sp = pytest.importorskip("sympy")
 
-from derive import plant as model  # noqa: E402
+from derive.models import plant as model  # noqa: E402
 
 RNG = np.random.default_rng(20240611)
 BACKENDS = ["numpy"] + (["c"] if plant.backend() == "c" else [])

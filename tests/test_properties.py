@@ -9,7 +9,7 @@ import numpy as np
 from hypothesis import given, settings, strategies as st
 
 from bicycles import random_bicycle
-from generated import whipple
+from bikegen import whipple
 
 seeds = st.integers(min_value=0, max_value=2**32 - 1)
 speeds = st.floats(min_value=-20.0, max_value=40.0, allow_nan=False)

@@ -12,7 +12,7 @@ import pytest
 mpmath = pytest.importorskip("mpmath")
 
 from bikegen import _clib  # noqa: E402
-from generated import whipple  # noqa: E402
+from bikegen import whipple  # noqa: E402
 
 
 def c_roots(a):

@@ -9,7 +9,7 @@ import pytest
 
 from bicycles import random_bicycle, stack
 from bikegen import _clib
-from generated import whipple
+from bikegen import whipple
 
 
 def test_eight_threads_match_serial():
@@ -45,7 +45,7 @@ def test_threaded_large_batch_equals_single_thread(monkeypatch):
 def test_threaded_plant_batches_equal_single_thread(monkeypatch):
     """The controller plant's f, jacobians and rk4_step over a large batch (per-point
     parameters): threads give the single-thread bits."""
-    from generated import plant
+    from bikegen import plant
     rng = np.random.default_rng(4)
     n = 200_000
     x = np.stack([rng.normal(0, 0.3, n), rng.normal(0, 1, n), rng.uniform(-1, 1, n),
@@ -174,7 +174,7 @@ def test_kernel_dispatch_maps_error_codes_and_backends():
     """bikegen._clib.Kernels, shared by every generated module: bad-input codes raise
     ValueError naming the entry point, other codes the module's failure class, unknown codes
     say so; a missing entry point is None and the backend falls back to numpy."""
-    from generated import whipple_nonlinear
+    from bikegen import whipple_nonlinear
     from bikegen.nonlinear import KernelError
     k = whipple_nonlinear._MODEL.kernels
     k.check(0, "state_derivatives")
@@ -189,7 +189,7 @@ def test_kernel_dispatch_maps_error_codes_and_backends():
     lin = whipple._MODEL.kernels
     with pytest.raises(ValueError, match="coefficients: input outside the model's domain"):
         lin.check(4, "coefficients")
-    missing = _clib.Kernels("bg_no_such_module", {"f": [_clib._i64]})
+    missing = _clib.Kernels("bg_no_such_module", {"f": [_clib.CTYPES["i64"]]}, {})
     assert missing.function("f") is None and not missing.available()
     assert missing.backend() == "numpy"
     with pytest.raises(RuntimeError, match="C backend is not available: the library lacks the "

@@ -13,7 +13,7 @@ import pytest
 
 from bicycles import random_bicycle, stack
 from bikegen import bicycles, cli, sensitivity
-from generated import whipple
+from bikegen import whipple
 
 BACKENDS = ["numpy"] + (["c"] if whipple.backend() == "c" else [])
 NAMES = whipple.PARAMETERS
@@ -161,7 +161,8 @@ def test_gradients_match_sympy_differentiation_of_the_published_closed_form():
     v_w^2 = root of r4 x^2 + r2 x + r0, differentiated by SymPy in c, lam, mB, zB, IFyy and g
     and evaluated at the benchmark in 40-digit arithmetic: the AD gradients agree to 1e-10 relative."""
     sp = pytest.importorskip("sympy")
-    from derive import charpoly, parameters
+    from derive import charpoly
+    from derive.models import whipple as parameters
     from derive.references import meijaard2007
     mats = meijaard2007.closed_form()
     values = parameters.benchmark_values()
@@ -196,8 +197,8 @@ def designs():
 def test_c_and_numpy_agree(designs):
     if "c" not in BACKENDS:
         pytest.skip("no C backend")
-    np.testing.assert_allclose(sensitivity.coefficient_jacobian(designs, backend="c"),
-                               sensitivity.coefficient_jacobian(designs, backend="numpy"),
+    np.testing.assert_allclose(whipple.coefficient_jacobian(designs, backend="c"),
+                               whipple.coefficient_jacobian(designs, backend="numpy"),
                                rtol=1e-12, atol=1e-9)
     a = whipple.sensitivities(designs, backend="c")
     b = whipple.sensitivities(designs, backend="numpy")
@@ -263,7 +264,7 @@ def test_elasticity_convention_for_zero_and_negative_parameters():
 
 def test_table_is_ranked_and_consistent():
     p = whipple.benchmark_parameters()
-    rows = sensitivity.table(p)
+    rows = whipple.sensitivity_table(p)
     s = whipple.sensitivities(p)
     assert [r[0] for r in rows] != list(NAMES) and sorted(r[0] for r in rows) == sorted(NAMES)
     mags = [abs(r[2]) for r in rows]
@@ -272,18 +273,18 @@ def test_table_is_ranked_and_consistent():
         j = NAMES.index(name)
         assert (dw, ew, dc, ec) == (s["weave"][0, j], s["weave_elasticity"][0, j],
                                     s["capsize"][0, j], s["capsize_elasticity"][0, j])
-    caps = sensitivity.table(p, by="capsize")
+    caps = whipple.sensitivity_table(p, by="capsize")
     assert [abs(r[4]) for r in caps] == sorted((abs(r[4]) for r in caps), reverse=True)
     with pytest.raises(ValueError, match="by must be"):
-        sensitivity.table(p, by="speed")
+        whipple.sensitivity_table(p, by="speed")
     with pytest.raises(ValueError, match="one design"):
-        sensitivity.table({k: np.full(3, v) for k, v in p.items()})
+        whipple.sensitivity_table({k: np.full(3, v) for k, v in p.items()})
 
 
 def test_cli_prints_the_ranked_table(capsys):
     assert cli.main(["sensitivity", "--bike", "benchmark", "--top", "5"]) == 0
     out = capsys.readouterr().out.splitlines()
-    top = sensitivity.table(whipple.benchmark_parameters())[:5]
+    top = whipple.sensitivity_table(whipple.benchmark_parameters())[:5]
     assert any(line.startswith(top[0][0] + " ") for line in out)
     assert len([line for line in out if line.split() and line.split()[0] in NAMES]) == 5
     assert cli.main(["sensitivity", "--bike", "no-such-bike"]) == 2

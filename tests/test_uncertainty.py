@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from bikegen import bicycles, uncertainty
-from generated import whipple
+from bikegen import whipple
 
 NAMES = whipple.PARAMETERS
 

@@ -20,7 +20,7 @@ import math
 import numpy as np
 import sympy as sp
 
-from .. import plant as P
+from ..models import plant as P
 from ..references import chidzonga_eitelberg as R
 from . import Claim, fixed_complex
 
@@ -381,8 +381,8 @@ def check_sec5():
 
 @functools.lru_cache(maxsize=None)
 def _rk4_function():
-    from .. import target_plant
-    return target_plant.functions()[2]
+    from ..analyses import state
+    return state.functions(P)[2]
 
 
 def stepper(p=None):

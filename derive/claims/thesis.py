@@ -13,8 +13,9 @@ import functools
 import numpy as np
 import sympy as sp
 
-from .. import charpoly, hand, identities, linearize, whipple
-from .. import parameters as par
+from .. import charpoly, hand, identities, linearize
+from ..models import whipple
+from ..models import whipple as par
 from ..references import pozza2009 as pz
 from . import Claim, small
 

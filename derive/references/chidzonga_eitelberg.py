@@ -11,7 +11,7 @@ an expression, as in ``(x3')`` of (9b), it is the symbol ``x3_d``.
 import sympy as sp
 import sympy.physics.mechanics as me
 
-from .. import plant as _p
+from ..models import plant as _p
 
 M, a, b, l, g, J, c1, c2, tau1, tau2 = _p.SYMBOLS
 t = me.dynamicsymbols._t

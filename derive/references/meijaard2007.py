@@ -7,7 +7,7 @@ as the independent reference that ``derive.linearize`` must reproduce exactly.
 
 import sympy as sp
 
-from .. import parameters as par
+from ..models import whipple as par
 
 
 def closed_form():

@@ -27,13 +27,17 @@ gravity, third order in the small tilt and steering angles of assumption (i)); i
 the moment of inertia about the ground line. For the point-mass pendulum of the paper's Fig. 3,
 Ixx = Iyy = Izz = 0 and J = M l^2, which is what eq. (25) and omega0 ~ 3 use.
 
-The kernels (``derive.target_plant``) implement eq. (7) with the motor models (8) in the state
+The kernels (``derive.analyses.state``) implement eq. (7) with the motor models (8) in the state
 form (9): x = (theta, theta', phi, v_r), u = (v_m1, v_m2), the CORRECT version of eq. (9b)
 (see ``derive.claims.paper``).
 """
 
+import math
+
 import sympy as sp
 import sympy.physics.mechanics as me
+
+from .. import modelspec as ms
 
 t = me.dynamicsymbols._t
 
@@ -70,6 +74,33 @@ CHOICES = {
     "tau1": "tau1 = 0.05 s: not given in the paper (a fast steering motor)",
     "tau2": "tau2 = 0.05 s: not given in the paper ('a fast speed motor is assumed', Sec. 4.2)",
 }
+
+
+#: Validity rules: sizes, mass, inertia and time constants positive; a (the CG may sit over the
+#: rear contact) and g non-negative.
+RULES = (
+    ms.positive("M", "b", "l", "J", "tau1", "tau2"),
+    ms.nonnegative("a", "g"),
+)
+
+MODEL = ms.Model(
+    name="plant",
+    title="The controller plant of Chidzonga & Eitelberg",
+    reference="Chidzonga & Eitelberg, Controlling velocity and steering for bicycle "
+              "stabilization, Secs. 2-4",
+    parameters=tuple(ms.Parameter(n, *DESCRIPTIONS[n]) for n in NAMES),
+    rules=RULES,
+    nominal={"nominal": {n: sp.nsimplify(NOMINAL[n]) for n in NAMES}},
+    notes={"choices": dict(CHOICES)},
+    analyses={
+        "state": {"state": [s.name for s in STATE], "input": [s.name for s in INPUT],
+                  "units": {"state": ["rad", "rad/s", "rad", "m/s"], "input": ["V", "V"]},
+                  # the state's domain: |phi| < pi/2 (tan(phi) in the yaw rate)
+                  "state_bounds": [{"index": 2, "name": "phi", "magnitude_below": math.pi / 2,
+                                    "text": "steering angle phi = x[..., 2]",
+                                    "interval": "(-pi/2, pi/2)"}]},
+    },
+)
 
 
 def nominal_values():

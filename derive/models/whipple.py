@@ -30,20 +30,145 @@ third being the time derivative of the holonomic constraint) and the holonomic c
 ``h(q) = 0`` (front contact on the ground). The constrained equations are
 ``T(q)^T (mass_matrix u' - forcing) = 0`` with ``T`` a basis of the null space of ``A``; the
 constraint solves are left numeric (derive.linearize does them at the operating point only).
+
+Parameters
+----------
+The 26 parameters of the benchmark (Meijaard et al. 2007, Table 1), with BicycleParameters'
+names. Axes are SAE (x forward, y right, z down) with the origin at the rear contact point of
+the upright bicycle, so the z of a mass centre above the ground is negative. Inertia components
+are tensor components about the body's mass centre in those axes (I_xz = -int x z dm).
+
+Declaration
+-----------
+:data:`MODEL` (``derive.modelspec``): the parameters, their validity rules, the benchmark set,
+and the analyses -- ``linear`` (the canonical matrices of ``derive.linearize``, the
+characteristic polynomial, stability and its boundaries), ``nonlinear`` (Kane's equations,
+constraints, energies) and ``sensitivity`` (AD of the linear coefficients).
 """
 
 import dataclasses
 import functools
+import math
 
 import sympy as sp
 import sympy.physics.mechanics as me
 
-from . import parameters as par
+from .. import modelspec as ms
+
+#: Benchmark parameter names, in the order every kernel takes them.
+NAMES = (
+    "w", "c", "lam", "g",
+    "rR", "mR", "IRxx", "IRyy",
+    "xB", "zB", "mB", "IBxx", "IByy", "IBzz", "IBxz",
+    "xH", "zH", "mH", "IHxx", "IHyy", "IHzz", "IHxz",
+    "rF", "mF", "IFxx", "IFyy",
+)
+
+#: What each parameter is, with its unit (used in generated docstrings and error messages).
+DESCRIPTIONS = {
+    "w": ("wheelbase", "m"),
+    "c": ("trail", "m"),
+    "lam": ("steer axis tilt from vertical", "rad"),
+    "g": ("gravitational acceleration", "m/s^2"),
+    "rR": ("rear wheel radius", "m"),
+    "mR": ("rear wheel mass", "kg"),
+    "IRxx": ("rear wheel inertia about a diameter", "kg m^2"),
+    "IRyy": ("rear wheel spin inertia", "kg m^2"),
+    "xB": ("rear frame mass centre x", "m"),
+    "zB": ("rear frame mass centre z (negative above ground)", "m"),
+    "mB": ("rear frame (with rider) mass", "kg"),
+    "IBxx": ("rear frame inertia Ixx", "kg m^2"),
+    "IByy": ("rear frame inertia Iyy", "kg m^2"),
+    "IBzz": ("rear frame inertia Izz", "kg m^2"),
+    "IBxz": ("rear frame inertia Ixz (tensor component)", "kg m^2"),
+    "xH": ("front frame mass centre x", "m"),
+    "zH": ("front frame mass centre z (negative above ground)", "m"),
+    "mH": ("front frame (fork and handlebar) mass", "kg"),
+    "IHxx": ("front frame inertia Ixx", "kg m^2"),
+    "IHyy": ("front frame inertia Iyy", "kg m^2"),
+    "IHzz": ("front frame inertia Izz", "kg m^2"),
+    "IHxz": ("front frame inertia Ixz (tensor component)", "kg m^2"),
+    "rF": ("front wheel radius", "m"),
+    "mF": ("front wheel mass", "kg"),
+    "IFxx": ("front wheel inertia about a diameter", "kg m^2"),
+    "IFyy": ("front wheel spin inertia", "kg m^2"),
+}
+
+SYMBOLS = tuple(sp.Symbol(name, real=True) for name in NAMES)
+BY_NAME = dict(zip(NAMES, SYMBOLS))
+
+#: Speed v along the ground, m/s (a separate argument of the kernels, not a parameter).
+v = sp.Symbol("v", real=True)
+
+
+def benchmark_values():
+    """The benchmark parameter set of Meijaard et al. (2007), Table 1, as exact SymPy numbers
+    (decimal strings as printed; lam = pi/10)."""
+    values = {
+        "w": "1.02", "c": "0.08", "lam": sp.pi / 10, "g": "9.81",
+        "rR": "0.3", "mR": "2", "IRxx": "0.0603", "IRyy": "0.12",
+        "xB": "0.3", "zB": "-0.9", "mB": "85", "IBxx": "9.2", "IByy": "11",
+        "IBzz": "2.8", "IBxz": "2.4",
+        "xH": "0.9", "zH": "-0.7", "mH": "4", "IHxx": "0.05892", "IHyy": "0.06",
+        "IHzz": "0.00708", "IHxz": "-0.00756",
+        "rF": "0.35", "mF": "3", "IFxx": "0.1405", "IFyy": "0.28",
+    }
+    return {BY_NAME[k]: (val if isinstance(val, sp.Expr) else sp.Rational(val))
+            for k, val in values.items()}
+
 
 #: Indices (0-based) of the independent generalized speeds u4 (roll rate), u6 (rear wheel
 #: rate), u7 (steer rate), and of the dependent ones u1, u2, u3, u5, u8.
 INDEPENDENT = (3, 5, 6)
 DEPENDENT = (0, 1, 2, 4, 7)
+
+#: The validity rules of a parameter set. Wheels may be massless and without spin inertia
+#: (idealizations such as the primitive bicycle or the two-mass skate); frames must have mass;
+#: lengths must be positive. Frames may be point masses (zero inertia, as in the two-mass
+#: skate): positive semidefinite tensors are accepted; the kernels then require det M > 0.
+RULES = (
+    ms.positive("w", "rR", "rF", "mB", "mH"),
+    ms.nonnegative("g", "mR", "mF", "IRxx", "IRyy", "IFxx", "IFyy"),
+    ms.magnitude_below("lam", math.pi / 2,
+                       "parameter 'lam': steer axis tilt must lie in (-pi/2, pi/2) rad"),
+    ms.inertia("rear wheel", "IRxx", "IRyy", "IRxx", strict=False),
+    ms.inertia("front wheel", "IFxx", "IFyy", "IFxx", strict=False),
+    ms.inertia("rear frame", "IBxx", "IByy", "IBzz", "IBxz", strict=False),
+    ms.inertia("front frame", "IHxx", "IHyy", "IHzz", "IHxz", strict=False),
+)
+
+MODEL = ms.Model(
+    name="whipple",
+    title="The Carvallo-Whipple bicycle",
+    reference="Meijaard, Papadopoulos, Ruina & Schwab (2007), Proc. R. Soc. A 463:1955-1982; "
+              "Moore (2012), Human control of a bicycle, Sec. 2.3",
+    parameters=tuple(ms.Parameter(n, *DESCRIPTIONS[n]) for n in NAMES),
+    rules=RULES,
+    nominal={"benchmark": {s.name: x for s, x in benchmark_values().items()}},
+    analyses={
+        "linear": {"coordinates": ["roll", "steer"],
+                   "inputs": ["roll torque", "steer torque"],
+                   "units": {"coordinates": "rad", "inputs": "N m", "speed": "m/s"}},
+        "nonlinear": {"q": [f"q{k}" for k in range(1, 9)],
+                      "u": [f"u{k}" for k in range(1, 9)],
+                      "independent": list(INDEPENDENT), "dependent": list(DEPENDENT),
+                      "torques": ["T4", "T6", "T7"], "n_constraints": 5,
+                      # where the runtime finds roll, steer and the pitch that the holonomic
+                      # constraint fixes (Newton from the parameter lam: upright, q5 = lam)
+                      "coordinates": {"yaw": 2, "roll": 3, "pitch": 4, "rear_wheel": 5,
+                                      "steer": 6},
+                      "pitch_start": "lam"},
+        "sensitivity": {},
+    },
+)
+
+
+def linearized():
+    """The canonical matrices about upright straight-ahead motion (``derive.linearize``): dict
+    with 'M', 'C1', 'K0', 'K2' (2 x 2 SymPy matrices in :data:`SYMBOLS`), computed once per
+    process."""
+    from .. import linearize
+    return linearize.cached()
 
 
 @dataclasses.dataclass
@@ -70,7 +195,7 @@ class WhippleModel:
         """Gravitational potential energy (z down, so V = -sum m g z)."""
         N = self.frames["N"]
         O = self.points["dn"]
-        g = par.BY_NAME["g"]
+        g = BY_NAME["g"]
         return -sum(b.mass * g * b.masscenter.pos_from(O).dot(N.z) for b in self.bodies)
 
 
@@ -83,7 +208,7 @@ def model():
 
 def derive():
     """Derive the Whipple model by Kane's method; returns a :class:`WhippleModel`."""
-    P = par.BY_NAME
+    P = BY_NAME
     w, c, lam, g = P["w"], P["c"], P["lam"], P["g"]
     rR, rF = P["rR"], P["rF"]
 

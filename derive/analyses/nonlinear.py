@@ -1,0 +1,159 @@
+"""Analysis ``nonlinear``: the constrained nonlinear equations of motion (Kane's method).
+
+The expressions are those of the model module's ``model()`` (for the Whipple bicycle
+:func:`derive.models.whipple.derive`: (Kane's method, Moore's coordinates
+q1..q8, u_i = dq_i/dt, the 26 benchmark parameters)); nothing is re-derived here. Four CasADi SX
+functions are printed, each to C99 and to numpy:
+
+- ``constraint(q, p) -> A``: the 5 x 8 velocity-constraint matrix A(q), row-major (40);
+- ``eom(q, u, p, T) -> (M, F, Adu)``: the 8 x 8 mass matrix (row-major, 64), the forcing (8)
+  of ``M u' = F`` with all eight speeds taken as independent, and the term
+  ``Adu = (d/dt A(q)) u = d(A u)/dq . u`` (5; q' = u), by CasADi's forward-mode AD, so that the
+  differentiated constraints read ``A u' + Adu = 0``;
+- ``holonomic(q, p) -> (h, dh/dq5)``: the front-contact height h(q4, q5, q7) and its pitch
+  derivative, for Newton's method on the pitch q5;
+- ``energy(q, u, p) -> (kinetic, potential)``: :meth:`WhippleModel.kinetic_energy` and
+  :meth:`WhippleModel.potential_energy` (J).
+
+T = (T4 roll, T6 rear wheel, T7 steer) in N m. The constrained solve (dependent speeds, then the
+accelerations) is numeric, in the templates: LU with partial pivoting in C, numpy.linalg.solve in
+numpy (bikegen/nonlinear.py). The model module declares (``MODEL.analyses["nonlinear"]``) the
+names of q, u and the torques, which speeds are independent and the number of velocity
+constraints; the spec carries them to the runtime.
+"""
+
+import casadi as ca
+import sympy as sp
+
+from .. import sx
+from ..printer import program
+from ..progress import step
+from . import (Output, error_table, kernel_layout, kernels_context, parameter_lines,
+               source_of)
+
+#: Error codes: (code, C name, message); codes in INPUT_CODES mean bad input (ValueError), the
+#: others a kernel failing on valid input.
+ERRORS = (
+    (1, "NULL", "a required pointer is NULL"),
+    (2, "SIZE", "a count is negative, or the rows of p / torques do not match"),
+    (3, "NONFINITE", "an input is NaN or infinite"),
+    (4, "DOMAIN", "a result is not finite (input outside the model's domain)"),
+    (6, "SINGULAR", "a linear system is singular to working precision"),
+    (7, "CONVERGENCE", "Newton's method on the pitch did not converge"),
+    (8, "ARGUMENT", "bad method, tolerance, step or time grid"),
+    (9, "MAX_STEPS", "the integrator needed more than max_steps steps"),
+    (10, "STEP_SIZE", "the step size fell below the resolution of t"),
+)
+INPUT_CODES = (1, 2, 3, 8)
+
+#: Integration methods of the C simulate entry point.
+METHODS = {"rk45": 0, "rk4": 1}
+
+ENTRY_POINTS = {
+    "constraint": ["i64", "ptr", "i64", "ptr", "ptr"],
+    "eom": ["i64", "ptr", "ptr", "i64", "ptr", "i64", "ptr", "ptr", "ptr", "ptr"],
+    "holonomic": ["i64", "ptr", "i64", "ptr", "ptr"],
+    "energy": ["i64", "ptr", "ptr", "i64", "ptr", "ptr"],
+    "pitch": ["i64", "ptr", "ptr", "i64", "ptr", "ptr"],
+    "dependent_speeds": ["i64", "ptr", "ptr", "i64", "ptr", "ptr"],
+    "state_derivatives": ["i64", "ptr", "ptr", "i64", "ptr", "i64", "ptr", "ptr", "ptr"],
+    "simulate": ["ptr", "ptr", "ptr", "ptr", "int", "i64", "ptr", "f64", "f64", "f64", "f64",
+                 "i64", "ptr", "ptr", "ptr"],
+}
+
+_DOCS = {
+    "constraint": "A(q): velocity-constraint matrix, row-major (Whipple: rear contact A.x, A.y; "
+                  "front contact A.x, A.y, A.z)",
+    "eom": "M(q) (row-major), F(q, u, T) of M u' = F, and (dA/dt) u",
+    "holonomic": "h(q) (front contact height along A.z, m) and dh/dq5 (m/rad)",
+    "energy": "kinetic and potential energy (J)",
+}
+
+
+def sources(module):
+    return [source_of(module), "derive/analyses/nonlinear.py"]
+
+
+def functions(module, kane=None):
+    """The four CasADi functions of the module docstring, in a fixed order."""
+    decl = module.MODEL.analyses["nonlinear"]
+    if kane is None:
+        with step(f"Kane's equations: {module.MODEL.name}"):
+            kane = module.model()
+    nq, nu, nT = len(decl["q"]), len(decl["u"]), len(decl["torques"])
+    qs = sp.symbols(decl["q"], real=True)
+    us = sp.symbols(decl["u"], real=True)
+    plain = dict(zip(kane.q, qs))
+    plain.update(zip(kane.u, us))
+    args = {"q": nq, "u": nu, "p": len(module.SYMBOLS), "T": nT}
+    sym = {name: ca.SX.sym(name, n) for name, n in args.items()}
+    q, u, p, T = sym["q"], sym["u"], sym["p"], sym["T"]
+    sources_ = list(qs) + list(us) + list(module.SYMBOLS) + list(kane.torques)
+    targets = ([q[k] for k in range(nq)] + [u[k] for k in range(nu)]
+               + [p[k] for k in range(args["p"])] + [T[k] for k in range(nT)])
+    tr = sx.SXTranslator(sources_, targets)
+
+    def rows(mat):
+        mat = mat.xreplace(plain)
+        return [[tr(mat[i, j]) for j in range(mat.shape[1])] for i in range(mat.shape[0])]
+
+    def flat(r):
+        return ca.vertcat(*[x for row in r for x in row])
+
+    with step("SymPy -> SX: mass matrix, forcing, constraints"):
+        M = rows(kane.mass_matrix)
+        F = rows(kane.forcing)
+        A = rows(kane.constraint_matrix)
+        h = tr(kane.holonomic.xreplace(plain))
+    with step("SymPy -> SX: energies"):
+        kinetic = tr(kane.kinetic_energy().xreplace(plain))
+        potential = tr(kane.potential_energy().xreplace(plain))
+    with step("CasADi: (dA/dt) u by AD, dh/dq5, common subexpressions"):
+        A_sx = ca.vertcat(*[ca.horzcat(*row) for row in A])
+        adu = ca.jtimes(ca.mtimes(A_sx, u), q, u)
+        dh = ca.jacobian(h, q)[4]
+
+        def fn(name, inputs, outputs, out_names):
+            outs = ca.cse([ca.densify(o) for o in outputs])
+            return ca.Function(name, [sym[i] for i in inputs], outs, list(inputs), out_names)
+
+        fns = [
+            fn("constraint", "qp", [flat(A)], ["A"]),
+            fn("eom", "qupT", [flat(M), flat(F), adu], ["M", "F", "Adu"]),
+            fn("holonomic", "qp", [ca.vertcat(h, dh)], ["h"]),
+            fn("energy", "qup", [ca.vertcat(kinetic, potential)], ["E"]),
+        ]
+    return fns
+
+
+def derive(module):
+    model = module.MODEL
+    decl = model.analyses["nonlinear"]
+    fns = functions(module)
+    sizes = {fn.name(): fn.n_instructions() for fn in fns}
+    base = model.output_name("nonlinear")
+    common = dict(
+        n_parameters=len(model.names),
+        independent=list(decl["independent"]), dependent=list(decl["dependent"]),
+        sizes=sizes, parameter_lines=parameter_lines(model),
+    )
+    with step(f"print kernels: {base}"):
+        c_progs = [program(f, "c", _DOCS[f.name()]) for f in fns]
+        numpy_context = kernels_context(model, "nonlinear", fns, _DOCS, __doc__)
+    spec = {
+        "prefix": "bg_wnl",
+        "q": list(decl["q"]), "u": list(decl["u"]), "torques": list(decl["torques"]),
+        "independent": list(decl["independent"]), "dependent": list(decl["dependent"]),
+        "n_constraints": decl["n_constraints"],
+        "coordinates": dict(decl["coordinates"]), "pitch_start": decl["pitch_start"],
+        "methods": METHODS,
+        "kernels": kernel_layout(fns),
+        "entry_points": ENTRY_POINTS,
+        "errors": error_table(ERRORS, INPUT_CODES),
+    }
+    return Output(files={
+        f"c/bikegen_{base}.h": ("c/bikegen_whipple_nonlinear.h.j2", common),
+        f"c/bikegen_{base}.c": ("c/bikegen_whipple_nonlinear.c.j2",
+                                dict(common, programs=c_progs)),
+        f"{base}.py": ("python/kernels.py.j2", numpy_context),
+    }, spec=spec, sources=sources(module))
