@@ -1,0 +1,1 @@
+"""Analyses of linearized models for any number of degrees of freedom (derive time, SymPy)."""
