@@ -20,20 +20,16 @@ import math
 import numpy as np
 
 from . import _clib, _parallel, spec as _spec
+from . import stability as _stability
 from . import params as _params
 
 #: Speeds taking the single-call path: plain and numpy real scalars (not bool).
 _SCALARS = (float, int, np.floating, np.integer)
 
-#: The closed-form (two degrees of freedom) coefficient layout the numpy mirrors below
-#: implement; a spec must declare exactly this layout for them (checked when a model loads).
-_QUARTIC_TERMS = ("a0", "b1", "c0", "c2", "d1", "d3", "e0", "e2", "r0", "r2", "r4")
-
-
 class LinearModel:
     """The linear analysis of one model, bound to its spec and generated kernels."""
 
-    def __init__(self, model):
+    def __init__(self, model, closed_form=None):
         self.spec, part, self._np = _spec.analysis(model, "linear")
         self.part = part
         self.name = model
@@ -42,11 +38,15 @@ class LinearModel:
         self.index = {name: k for k, name in enumerate(self.coefficient_names)}
         self.dof = int(part["dof"])
         self.coordinates = tuple(part["coordinates"])
-        if self.dof != 2 or set(self.coefficient_names) != set(_QUARTIC_TERMS):
-            raise NotImplementedError(
-                f"model {model!r}: the linear runtime implements two degrees of freedom with "
-                f"coefficients {' '.join(_QUARTIC_TERMS)}; the spec declares {self.dof} and "
-                f"{' '.join(self.coefficient_names)}")
+        self.layout = part["stability"]                 # the n-DOF table (bikegen.stability)
+        self.boundary_names = dict(part["boundary_names"])
+        quartic = bool(part["closed_form"])
+        # two degrees of freedom: the closed-form C kernels (quartic roots, warm starts,
+        # closed-form boundaries); otherwise, or on request, the generic n-DOF path
+        self.closed_form = quartic if closed_form is None else bool(closed_form)
+        if self.closed_form and not quartic:
+            raise ValueError(f"model {model!r}: no closed-form kernels for {self.dof} degrees "
+                             f"of freedom with coefficients {' '.join(self.coefficient_names)}")
         self.degree = 2 * self.dof
         self.prefix = part["prefix"]
         self.kernels = _clib.Kernels.from_spec(part, probe="coefficients")
@@ -191,8 +191,57 @@ class LinearModel:
             self.kernels.check(rc, kind)
         return out.view(bool).reshape(()) if kind == "is_stable" else out
 
+    def _checked_out(self, out, kind, shape, width, dtype):
+        """``out`` as a (total, width) view of its dtype, after checking it."""
+        want = shape if kind == "is_stable" else shape + (width,)
+        want_dtype = np.dtype(bool) if kind == "is_stable" else np.dtype(dtype)
+        if not isinstance(out, np.ndarray) or out.shape != want or out.dtype != want_dtype \
+                or not out.flags.c_contiguous or not out.flags.writeable:
+            raise ValueError(f"out: expected a writeable C-contiguous {want_dtype} array of "
+                             f"shape {want}, got "
+                             + (f"{out.dtype} {out.shape}" if isinstance(out, np.ndarray)
+                                else type(out).__name__))
+        total = int(np.prod(shape, dtype=np.int64))
+        return out.view(np.uint8 if kind == "is_stable" else dtype).reshape(total, width)
+
+    def _generic_per_point(self, kind, p, v, backend, out):
+        """charpoly, eigenvalues or is_stable by the n-DOF path (bikegen.stability) on the
+        per-design table (C or numpy coefficients, the rest numpy)."""
+        P, v, shape, _ = self._layout(p, v)
+        coef = self.coefficient_table(P, backend)
+        ids = np.arange(coef.shape[0], dtype=np.int64).reshape(P.shape)
+        rows = coef[np.broadcast_to(ids, shape).ravel()]
+        speeds = np.broadcast_to(v, shape).ravel().astype(np.float64)
+        N = self.degree
+        if kind == "is_stable":
+            res = _stability.is_stable(rows, self.layout, speeds).reshape(shape)
+        else:
+            poly = _stability.polynomial(rows, self.layout, speeds)
+            res = (poly if kind == "charpoly" else _stability.roots(poly)).reshape(
+                shape + (N + 1 if kind == "charpoly" else N,))
+        if out is None:
+            return res
+        width, dtype = {"charpoly": (N + 1, np.float64), "eigenvalues": (N, np.complex128),
+                        "is_stable": (1, np.uint8)}[kind]
+        flat = self._checked_out(out, kind, shape, width, dtype)
+        flat[...] = res.reshape(flat.shape)
+        return out
+
+    def _generic_boundaries(self, P, backend):
+        coef = self.coefficient_table(P, backend)
+        b = _stability.boundaries(coef, self.layout)
+        names = self.boundary_names
+        result = {names["oscillatory"]: b["oscillatory"].reshape(P.shape + (-1,)),
+                  names["divergence"]: b["divergence"].reshape(P.shape + (-1,)),
+                  f"{names['oscillatory']}_frequency": b["frequency"].reshape(P.shape + (-1,))}
+        if P.shape == ():
+            result["stable"] = _stability.stable_intervals(coef[0], self.layout)
+        return result
+
     def _per_point(self, kind, p, v, backend, out=None):
         backend = self.backend(backend)
+        if not self.closed_form:
+            return self._generic_per_point(kind, p, v, backend, out)
         if (out is None and backend == "c" and isinstance(v, _SCALARS)
                 and not isinstance(v, bool)):
             p = self.validate(p)
@@ -207,15 +256,7 @@ class LinearModel:
         if out is None:
             out = np.empty((total, width), dtype=dtype)
         else:
-            want = shape if kind == "is_stable" else shape + (width,)
-            want_dtype = np.dtype(bool) if kind == "is_stable" else np.dtype(dtype)
-            if not isinstance(out, np.ndarray) or out.shape != want or out.dtype != want_dtype \
-                    or not out.flags.c_contiguous or not out.flags.writeable:
-                raise ValueError(f"out: expected a writeable C-contiguous {want_dtype} array of "
-                                 f"shape {want}, got "
-                                 + (f"{out.dtype} {out.shape}" if isinstance(out, np.ndarray)
-                                    else type(out).__name__))
-            out = out.view(np.uint8 if kind == "is_stable" else dtype).reshape(total, width)
+            out = self._checked_out(out, kind, shape, width, dtype)
         vflat = np.ascontiguousarray(v, dtype=np.float64).ravel()
         nd = coef.shape[0]
 
@@ -305,6 +346,8 @@ class LinearModel:
         """
         backend = self.backend(backend)
         P = self.validate(p)
+        if not self.closed_form:
+            return self._generic_boundaries(P, backend)
         coef = self.coefficient_table(P, backend)
         n = coef.shape[0]
         if backend == "c":

@@ -559,7 +559,7 @@ def canonical(p):
 
 
 def coefficients(p):
-    """a0 b1 c0 c2 d1 d3 e0 e2 r0 r2 r4 of one design, derive.charpoly (numpy; elementwise over arrays)."""
+    """the per-design coefficient table of one design (the spec's coefficients) (numpy; elementwise over arrays)."""
     coefficients = [0.0] * 11
     w0 = p[11]
     w1 = p[24]

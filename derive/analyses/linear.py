@@ -11,12 +11,14 @@ App. B; Meijaard et al. (2007), eq. (2.1).
 """
 
 import casadi as ca
+import sympy as sp
 
 from .. import charpoly, sx
 from ..printer import program
 from ..progress import step
 from . import (Output, error_table, kernel_layout, kernels_context, parameter_lines,
                source_of)
+from . import stability as nd
 
 #: Speeds per warm-started run of the grid eigenvalue kernel (BG_WHIPPLE_WARM_RUN in C, the
 #: spec's ``warm_run``): it restarts cold at speed indices that are multiples of this.
@@ -46,7 +48,7 @@ ENTRY_POINTS = {
 
 _DOCS = {
     "canonical": "M, C1, K0, K2 (row-major n x n each) of one design, derive.linearize",
-    "coefficients": "a0 b1 c0 c2 d1 d3 e0 e2 r0 r2 r4 of one design, derive.charpoly",
+    "coefficients": "the per-design coefficient table of one design (the spec's coefficients)",
 }
 
 
@@ -60,12 +62,12 @@ def _matrix_exprs(lin, n):
 
 
 def functions(module, lin):
-    """CasADi functions 'canonical' (p -> 4 n^2) and 'coefficients' (p -> 11)."""
+    """CasADi functions 'canonical' (p -> 4 n^2) and 'coefficients' (p -> the per-design
+    table): for n = 2 the closed-form table of derive.charpoly (a0 b1 c0 c2 d1 d3 e0 e2 r0 r2
+    r4, which the closed-form C kernels read); otherwise the n-DOF table of
+    :func:`stability_layout` (its ``columns``)."""
     syms = module.SYMBOLS
     n = lin["M"].shape[0]
-    if n != 2:
-        raise NotImplementedError(f"{module.MODEL.name}: the linear kernels need n = 2 "
-                                  f"degrees of freedom, got {n}")
     canonical = sx.function("canonical", [syms], [_matrix_exprs(lin, n)], ["p"], ["canonical"])
     p = ca.SX.sym("p", len(syms))
     tr = sx.SXTranslator(syms, [p[k] for k in range(len(syms))])
@@ -73,13 +75,66 @@ def functions(module, lin):
                                for i in range(n)])
             for name in ("M", "C1", "K0", "K2")}
     g = p[module.MODEL.names.index("g")]
-    speed = charpoly.speed_coefficients(mats["M"], mats["C1"], mats["K0"], mats["K2"], g=g)
-    hurwitz = charpoly.hurwitz_coefficients(*speed)
-    coefs = list(speed) + list(hurwitz)
-    assert len(coefs) == len(charpoly.COEFFICIENTS)
+    if n == 2:
+        speed = charpoly.speed_coefficients(mats["M"], mats["C1"], mats["K0"], mats["K2"], g=g)
+        hurwitz = charpoly.hurwitz_coefficients(*speed)
+        coefs = list(speed) + list(hurwitz)
+        assert len(coefs) == len(charpoly.COEFFICIENTS)
+    else:
+        coefs = _generic_columns(mats, g, stability_layout(lin)[1], n)
     coefficients = ca.Function("coefficients", [p], [ca.densify(ca.vertcat(*coefs))],
                                ["p"], ["coefficients"])
     return [canonical, coefficients]
+
+
+def _generic_columns(mats, g, columns, n):
+    """SX of the n-DOF table's columns: the layout's terms in the placeholder entries
+    (``<matrix>_<i>_<j>``) and gravity, then the Hurwitz terms in the coefficient symbols."""
+    names = [f"{m}_{i}_{j}" for m in ("M", "C1", "K0", "K2") for i in range(n) for j in range(n)]
+    entries = [mats[m][i, j] for m in ("M", "C1", "K0", "K2") for i in range(n) for j in range(n)]
+    symbols = [sp.Symbol(k) for k in names] + [sp.Symbol("gravity")]
+    tr = sx.SXTranslator(symbols, entries + [g])
+    out, by_name = [], {}
+    for name, expr in columns:
+        if expr.free_symbols <= set(symbols):           # a term of the polynomial
+            value = tr(expr)
+        else:                                           # a Hurwitz term, in the coefficients
+            coef = sx.SXTranslator([sp.Symbol(k) for k in by_name], list(by_name.values()))
+            value = coef(expr)
+        by_name[name] = value
+        out.append(value)
+    return out
+
+
+def stability_layout(lin):
+    """The generic layout (derive.analyses.stability.table_spec) of the model's per-design
+    table: the characteristic polynomial's coefficients c_{i,j} and the Lienard-Chipart
+    conditions, for n degrees of freedom. Computed on placeholder matrices with the model's
+    structural zeros (entries that are exactly 0), so it is a statement about the layout, not a
+    symbolic expansion in the parameters. Returns (spec, columns) of table_spec.
+
+    For n = 2 the closed-form table (derive.charpoly: a0 b1 c0 c2 d1 d3 e0 e2 r0 r2 r4) is this
+    layout exactly: D3_0, D3_2, D3_4 = r0, r2, r4 (checked here, symbolically)."""
+    n = lin["M"].shape[0]
+    mats = [sp.Matrix(n, n, lambda i, j, name=name: 0 if lin[name][i, j] == 0
+                      else sp.Symbol(f"{name}_{i}_{j}"))
+            for name in ("M", "C1", "K0", "K2")]
+    g, v, s = sp.symbols("gravity speed laplace")
+    layout = nd.charpoly_layout(*mats, g, v, s)
+    conditions = nd.lienard_chipart_conditions(layout, 2 * n)
+    spec, columns = nd.table_spec(layout, conditions, 2 * n)
+    if n == 2:
+        closed = dict(zip(charpoly.COEFFICIENTS[8:], ("D3_0", "D3_2", "D3_4")))
+        want = list(charpoly.COEFFICIENTS[:8]) + list(closed.values())
+        if spec["columns"] != want:
+            raise NotImplementedError(f"the closed-form 2-DOF table needs det K2 = 0 and the "
+                                      f"layout {want}, got {spec['columns']}")
+        sym = nd.coefficient_symbols(layout)
+        r = charpoly.hurwitz_coefficients(*(sym[k] for k in charpoly.COEFFICIENTS[:8]))
+        exprs = dict(columns)
+        for name, expr in zip(closed.values(), r):
+            assert sp.expand(exprs[name] - expr) == 0, f"{name} differs from derive.charpoly"
+    return spec, columns
 
 
 def derive(module):
@@ -104,22 +159,27 @@ def derive(module):
         coefficient_list=list(charpoly.COEFFICIENTS),
         warm_run=WARM_RUN,
     )
+    layout, _ = stability_layout(lin)
     spec = {
         "prefix": prefix,
         "dof": n,
+        # two degrees of freedom: closed-form C kernels (quartic roots, closed-form boundaries)
+        "closed_form": n == 2,
         "coordinates": list(decl["coordinates"]),
         "inputs": list(decl["inputs"]),
         "units": dict(decl["units"]),
-        "coefficients": list(charpoly.COEFFICIENTS),
+        "coefficients": (list(charpoly.COEFFICIENTS) if n == 2 else list(layout["columns"])),
+        "stability": layout,
+        "boundary_names": dict(decl["boundary_names"]),
         "warm_run": WARM_RUN,
         "kernels": kernel_layout(fns),
-        "entry_points": ENTRY_POINTS,
+        "entry_points": ENTRY_POINTS if n == 2 else {},
         "errors": error_table(ERRORS),
     }
-    return Output(files={
-        f"c/bikegen_{base}.h": ("c/bikegen_whipple.h.j2", common),
-        f"c/bikegen_{base}.c": ("c/bikegen_whipple.c.j2", dict(
-            common, programs=[program(f, "c", _DOCS[f.name()]) for f in fns])),
-        f"{base}.py": ("python/kernels.py.j2", kernels_context(
-            model, "linear", fns, _DOCS, __doc__)),
-    }, spec=spec, sources=sources(module))
+    files = {f"{base}.py": ("python/kernels.py.j2", kernels_context(
+        model, "linear", fns, _DOCS, __doc__))}
+    if n == 2:                  # the C kernels are the closed-form 2-DOF ones
+        files[f"c/bikegen_{base}.h"] = ("c/bikegen_whipple.h.j2", common)
+        files[f"c/bikegen_{base}.c"] = ("c/bikegen_whipple.c.j2", dict(
+            common, programs=[program(f, "c", _DOCS[f.name()]) for f in fns]))
+    return Output(files=files, spec=spec, sources=sources(module))

@@ -148,6 +148,8 @@ MODEL = ms.Model(
     analyses={
         "linear": {"coordinates": ["roll", "steer"],
                    "inputs": ["roll torque", "steer torque"],
+                   # the stability boundaries by their names in the literature
+                   "boundary_names": {"oscillatory": "weave", "divergence": "capsize"},
                    "units": {"coordinates": "rad", "inputs": "N m", "speed": "m/s"}},
         "nonlinear": {"q": [f"q{k}" for k in range(1, 9)],
                       "u": [f"u{k}" for k in range(1, 9)],

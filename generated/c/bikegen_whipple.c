@@ -1376,7 +1376,7 @@ static void bg_whipple_canonical_kernel(const double *restrict in0, double *rest
     out0[15] = w11;
 }
 
-/* a0 b1 c0 c2 d1 d3 e0 e2 r0 r2 r4 of one design, derive.charpoly (587 instructions) */
+/* the per-design coefficient table of one design (the spec's coefficients) (587 instructions) */
 static void bg_whipple_coefficients_kernel(const double *restrict in0, double *restrict out0)
 {
     double w0, w1, w2, w3, w4, w5, w6, w7, w8, w9, w10, w11, w12, w13, w14, w15, w16, w17, w18, w19, w20, w21, w22, w23, w24, w25, w26, w27, w28, w29, w30, w31, w32, w33, w34, w35;
