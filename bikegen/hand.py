@@ -59,9 +59,8 @@ def _get(p, name):
 def hand_parameters(p):
     """Hand's parameters (dict, keys :data:`HAND_NAMES`) of benchmark parameters ``p`` (a mapping
     of the 26 names of Meijaard et al. 2007 / BicycleParameters to floats or arrays)."""
-    P = {name: _get(p, name) for name in (
-        "w", "c", "lam", "g", "rR", "mR", "IRxx", "IRyy", "xB", "zB", "mB", "IBxx", "IByy", "IBzz",
-        "IBxz", "xH", "zH", "mH", "IHxx", "IHyy", "IHzz", "IHxz", "rF", "mF", "IFxx", "IFyy")}
+    from . import whipple
+    P = {name: _get(p, name) for name in whipple.PARAMETERS}
     P = dict(zip(P, np.broadcast_arrays(*P.values())))
     w, c, lam = P["w"], P["c"], P["lam"]
     sl, cl = np.sin(lam), np.cos(lam)

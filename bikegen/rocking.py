@@ -183,6 +183,7 @@ def rocking_closed_loop(p=None, v_re=0.0, phi_e=FIG8["phi_e"], k=SEC4["k"],
     plant's four and the two controller integrators. ``jacobians(x, u, p)`` -> (A, B) of the
     plant (default: the generated kernels)."""
     import control
+    from . import plant
     p = _default_parameters(p)
     jacobians = jacobians or _generated_jacobians()
     c1, c2 = float(p["c1"]), float(p["c2"])
@@ -208,7 +209,7 @@ def rocking_closed_loop(p=None, v_re=0.0, phi_e=FIG8["phi_e"], k=SEC4["k"],
     Ccl[0, 0] = 1.0
     Ccl[1, 3] = 1.0
     return control.ss(Acl, Bcl, Ccl, np.zeros((2, 1)), inputs=["r_v"], outputs=["theta", "v_r"],
-                      states=["theta", "theta_d", "phi", "v_r", "xi_theta", "xi_v"],
+                      states=list(plant.STATE) + ["xi_theta", "xi_v"],
                       name="rocking_loop")
 
 

@@ -95,14 +95,56 @@ def _json_filter(data, banner):
                       ensure_ascii=False)
 
 
+#: Top-level packages of this repository other than derive/ that a derivation could import.
+_PROJECT_PACKAGES = ("bikegen", "generated")
+
+
+def imported_project_files(root=None):
+    """Files outside derive/ that derive/ imports, transitively, from this repository's other
+    packages (``import bikegen.x`` / ``from bikegen import x`` anywhere in derive/, including
+    inside functions): the derivation's inputs beyond derive/ itself. The one-way flow wants
+    this empty (tests/test_flow.py); the cache key covers whatever it holds."""
+    import ast
+    root = root or ROOT
+    todo = sorted(p for p in (root / "derive").rglob("*.py") if "__pycache__" not in p.parts)
+    seen, found = set(todo), set()
+    while todo:
+        path = todo.pop()
+        for node in ast.walk(ast.parse(path.read_bytes(), str(path))):
+            names = []
+            if isinstance(node, ast.Import):
+                names = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+                names = [node.module] + [f"{node.module}.{a.name}" for a in node.names]
+            elif isinstance(node, ast.ImportFrom) and node.level > 0 and \
+                    path.parent.relative_to(root).parts[0] in _PROJECT_PACKAGES:
+                package = path.parent.relative_to(root).parts
+                package = package[:len(package) - node.level + 1]
+                module = list(package) + (node.module.split(".") if node.module else [])
+                names = [".".join(module)] + [".".join(module + [a.name]) for a in node.names]
+            for name in names:
+                if name.split(".")[0] not in _PROJECT_PACKAGES:
+                    continue
+                parts = name.split(".")
+                for cand in (root.joinpath(*parts).with_suffix(".py"),
+                             root.joinpath(*parts, "__init__.py")):
+                    if cand.is_file() and cand not in seen:
+                        seen.add(cand)
+                        found.add(cand)
+                        todo.append(cand)
+    return sorted(found)
+
+
 def derivation_key():
-    """Hex digest of everything a target's ``files()`` may depend on: the bytes of every file
-    under derive/ (sorted by path) and the versions of Python and of the toolchain."""
+    """Hex digest of everything a target's derivation may depend on: the bytes of every file
+    under derive/ (sorted by path), of every other project module derive/ imports
+    (:func:`imported_project_files`), and the versions of Python and of the toolchain."""
     h = hashlib.sha256(f"{sys.version}\n{toolchain()}\n".encode())
     base = ROOT / "derive"
-    for path in sorted(p for p in base.rglob("*") if p.is_file()
-                       and "__pycache__" not in p.parts and p.suffix != ".pyc"):
-        h.update(str(path.relative_to(base)).encode() + b"\0")
+    inputs = sorted(p for p in base.rglob("*") if p.is_file()
+                    and "__pycache__" not in p.parts and p.suffix != ".pyc")
+    for path in inputs + imported_project_files():
+        h.update(str(path.relative_to(ROOT)).encode() + b"\0")
         h.update(path.read_bytes() + b"\0")
     return h.hexdigest()
 

@@ -59,6 +59,27 @@ def test_derivation_key_follows_every_byte_of_derive(tmp_path, monkeypatch):
     assert codegen.derivation_key() != key
 
 
+def test_derivation_key_follows_the_project_modules_derive_imports(tmp_path, monkeypatch):
+    """The cache key covers every file a derivation imports from outside derive/, found by
+    following the imports (also inside functions, also relative ones in those modules): a
+    module derive/ reaches changes the key, one it does not reach leaves it alone."""
+    from derive import codegen
+    for d in ("derive", "bikegen"):
+        shutil.copytree(ROOT / d, tmp_path / d, ignore=shutil.ignore_patterns("__pycache__"))
+    monkeypatch.setattr(codegen, "ROOT", tmp_path)
+    reached = codegen.imported_project_files(tmp_path)
+    key = codegen.derivation_key()
+    unreached = tmp_path / "bikegen" / "cli.py"
+    assert unreached not in reached
+    unreached.write_text(unreached.read_text() + "\n# edited\n")
+    assert codegen.derivation_key() == key
+    (tmp_path / "derive" / "uses.py").write_text("def f():\n    from bikegen import cli\n")
+    assert unreached in codegen.imported_project_files(tmp_path)
+    key = codegen.derivation_key()
+    unreached.write_text(unreached.read_text() + "\n# edited again\n")
+    assert codegen.derivation_key() != key
+
+
 def test_expression_cache_hits_misses_and_survives_corruption(tmp_path, monkeypatch):
     """A cached target is used only under its key; a stale, truncated or foreign pickle is
     re-derived, never trusted."""
