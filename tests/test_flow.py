@@ -54,8 +54,9 @@ print(len(coef))
 
 
 def test_every_model_in_the_registry_has_a_spec_and_its_kernels():
+    from derive import models
     registry = json.loads((GENERATED / "models.json").read_text())["models"]
-    assert set(registry) == {"whipple", "plant"}
+    assert set(registry) == set(models.MODELS)
     for name, entry in registry.items():
         spec = json.loads((GENERATED / f"{name}.spec.json").read_text())
         assert spec["name"] == name and list(spec["analyses"]) == list(entry["analyses"])
@@ -64,19 +65,34 @@ def test_every_model_in_the_registry_has_a_spec_and_its_kernels():
             assert spec["analyses"][analysis]["module"] == module
 
 
-@pytest.mark.parametrize("model, analysis, header", [
-    ("whipple", "linear", "bikegen_whipple.h"),
-    ("whipple", "nonlinear", "bikegen_whipple_nonlinear.h"),
-    ("plant", "state", "bikegen_plant.h")])
+def _c_analyses():
+    registry = json.loads((GENERATED / "models.json").read_text())["models"]
+    for name, entry in registry.items():
+        spec = json.loads((GENERATED / f"{name}.spec.json").read_text())
+        for analysis, module in entry["analyses"].items():
+            if spec["analyses"][analysis]["entry_points"]:
+                yield name, analysis, f"bikegen_{module}.h"
+
+
+def _header_text(header):
+    """The header and the project headers it includes."""
+    text = (GENERATED / "c" / header).read_text()
+    for inc in re.findall(r'#include "([^"]+)"', text):
+        if (GENERATED / "c" / inc).is_file():
+            text += _header_text(inc)
+    return text
+
+
+@pytest.mark.parametrize("model, analysis, header", list(_c_analyses()))
 def test_c_headers_declare_the_spec_entry_points_and_error_codes(model, analysis, header):
     """The header's error codes are the spec's (code and name), and it declares every entry
     point the runtime binds, with as many arguments as the spec's signature."""
     spec = json.loads((GENERATED / f"{model}.spec.json").read_text())["analyses"][analysis]
-    text = (GENERATED / "c" / header).read_text()
+    text = _header_text(header)
+    prefix = spec["prefix"]
     codes = {int(code): name for name, code in
              re.findall(r"#define BG_(?:[A-Z]+_)?ERR_([A-Z_]+) (\d+)", text)}
     assert codes == {int(k): e["name"] for k, e in spec["errors"].items()}
-    prefix = spec["prefix"]
     for name, types in spec["entry_points"].items():
         m = re.search(rf"\bint {prefix}_{name}\(([^)]*)\)", text)
         assert m, f"{prefix}_{name} not declared in {header}"
