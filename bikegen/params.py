@@ -7,7 +7,6 @@ can be reused in loops at no cost.
 """
 
 import difflib
-import functools
 import math
 import os
 import pathlib
@@ -266,36 +265,26 @@ def _check_inertia_scalar(label, a_xx, a_yy, a_zz, a_xz, strict):
 
 def rule_checks(rules):
     """``checks(arrays)`` for :func:`validate` from a spec's validity rules (derive.modelspec:
-    positive, nonnegative, magnitude_below, inertia), applied in order; built once per model."""
+    positive, nonnegative, magnitude_below, inertia), applied in order; built once per model
+    (each rule one direct call with positional arguments: validation is on the single-call
+    path)."""
     steps = []
     for rule in rules:
         kind = rule["rule"]
         if kind in ("positive", "nonnegative"):
-            steps.append(functools.partial(_positive_rule, names=tuple(rule["names"]),
-                                           strict=kind == "positive"))
+            steps.append((check_positive, (tuple(rule["names"]), kind == "positive")))
         elif kind == "magnitude_below":
-            steps.append(functools.partial(check_magnitude_below, name=rule["name"],
-                                           limit=rule["limit"], message=rule["message"]))
+            steps.append((check_magnitude_below, (rule["name"], rule["limit"], rule["message"])))
         elif kind == "inertia":
-            steps.append(functools.partial(_inertia_rule, body=rule["body"],
-                                           components=tuple(rule["components"]),
-                                           strict=rule["strict"]))
+            steps.append((check_inertia, (rule["body"], *rule["components"], rule["strict"])))
         else:
             raise ValueError(f"unknown validity rule {kind!r} in the model spec")
     steps = tuple(steps)
 
     def checks(arrays):
-        for check in steps:
-            check(arrays)
+        for check, args in steps:
+            check(arrays, *args)
     return checks
-
-
-def _positive_rule(arrays, names, strict):
-    check_positive(arrays, names, strict)
-
-
-def _inertia_rule(arrays, body, components, strict):
-    check_inertia(arrays, body, *components, strict=strict)
 
 
 def rule_mask(table, names, rules):
