@@ -13,6 +13,6 @@ def files():
     data = {"claims": [c.as_json() for c in rows]}
     return {
         "CLAIMS.md": ("claims/CLAIMS.md.j2", {"claims": rows, "counts": counts,
-                                              "verdicts": _claims.VERDICTS}),
+                                              "verdicts": _claims.verdict_table()}),
         "claims.json": ("claims/claims.json.j2", {"data": data}),
     }

@@ -86,3 +86,11 @@ def test_ledger_number_formats():
     assert fixed(-0.0004, 3) == "0.000" and fixed(-0.0006, 3) == "-0.001"
     assert fixed_complex(complex(-4e-12, -3e-13)) == "0.000+0.000j"
     assert fixed_complex(complex(-4.5621, -8.2071)) == "-4.562-8.207j"
+
+
+def test_worst_verdict_order():
+    from derive.claims import SEVERITY, VERDICTS, worst
+    assert worst("holds", "typo", "needs-assumption") == "typo"
+    assert worst("holds", "needs-assumption") == "needs-assumption"
+    assert worst("typo", "wrong") == "wrong"
+    assert set(VERDICTS) - set(SEVERITY) == {"unverifiable"}

@@ -97,13 +97,6 @@ def test_ledger_verdicts(ledger):
             assert c.note, c.id
 
 
-@pytest.mark.derive
-def test_worst_verdict_order():
-    assert thesis.worst("holds", "typo", "needs-assumption") == "typo"
-    assert thesis.worst("holds", "needs-assumption") == "needs-assumption"
-    assert thesis.worst("typo", "wrong") == "wrong"
-
-
 # -- ch. 1 ----------------------------------------------------------------------------------------
 @pytest.mark.derive
 def test_chapter1_dof(ledger):

@@ -6,20 +6,52 @@ Each checking module (``derive.claims.<document>``) exposes ``claims()`` returni
 people) and ``generated/claims.json`` (for machines). A claim's verdict must come out of a check
 run here, and ``test`` names the test that re-checks it.
 
-Verdicts (one word each):
-  holds             right as printed;
-  typo              a slip whose intended, correct meaning is clear;
-  wrong             false as printed and not a mere slip;
-  not-reproducible  a reported result (number, simulation outcome) our computation does not
-                    reproduce;
-  needs-assumption  true or false depending on a choice the document leaves open (say which);
-  unverifiable      depends on material we do not have.
+Verdicts are one word each; :data:`VERDICT_TABLE` is their one source (word, meaning, rank), and
+the ledger renders it into ``generated/CLAIMS.md``. Choosing one: a slip whose
+intended, correct meaning is clear is a typo, not wrong; not-reproducible is for reported results
+(numbers, simulation outcomes); a needs-assumption note says which choice decides it.
 """
 
 import dataclasses
 import importlib
+import typing
 
-VERDICTS = ("holds", "typo", "wrong", "not-reproducible", "needs-assumption", "unverifiable")
+
+@dataclasses.dataclass(frozen=True)
+class Verdict:
+    """One verdict word of the ledger."""
+
+    word: str
+    meaning: str                  # as generated/CLAIMS.md and generated/claims.json print it
+    rank: typing.Optional[int]    # for :func:`worst`, 0 the worst; None: stands alone
+
+
+#: The verdicts, in ledger order, with their meanings: the one place they are written.
+VERDICT_TABLE = (
+    Verdict("holds", "right as printed", 4),
+    Verdict("typo", "a slip whose intended meaning is clear", 1),
+    Verdict("wrong", "false as printed", 0),
+    Verdict("not-reproducible", "a reported result our computation does not reproduce", 2),
+    Verdict("needs-assumption", "depends on a choice the document leaves open", 3),
+    Verdict("unverifiable", "depends on material we do not have", None),
+)
+
+VERDICTS = tuple(v.word for v in VERDICT_TABLE)
+
+#: The ranked verdicts, worst first (issue order); "unverifiable" rows stand alone.
+SEVERITY = tuple(v.word for v in sorted((v for v in VERDICT_TABLE if v.rank is not None),
+                                        key=lambda v: v.rank))
+
+
+def worst(*verdicts):
+    """The worst of ranked ``verdicts`` (by :data:`SEVERITY`), e.g. of a claim's parts."""
+    return min(verdicts, key=SEVERITY.index)
+
+
+def verdict_table():
+    """:data:`VERDICT_TABLE` as plain data, for the templates: [{"verdict", "meaning"}]."""
+    return [{"verdict": v.word, "meaning": v.meaning} for v in VERDICT_TABLE]
+
 
 #: Checking modules, in ledger order.
 DOCUMENTS = ("derive.claims.paper", "derive.claims.thesis")

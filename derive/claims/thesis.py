@@ -20,16 +20,10 @@ from . import Claim, small
 
 SOURCE = "Pozza (2009), Dinamica della bicicletta, tesi di laurea, Universita di Padova"
 TESTS = "tests/test_claims_thesis.py::"
-#: Worst first (issue order); "unverifiable" rows stand alone.
-ORDER = ("wrong", "typo", "not-reproducible", "needs-assumption", "holds")
 
 B = par.BY_NAME
 v = par.v
 MU = pz.c_f / pz.c_w
-
-
-def worst(*verdicts):
-    return min(verdicts, key=ORDER.index)
 
 
 def zero(expr):
