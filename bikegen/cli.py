@@ -198,9 +198,10 @@ def cmd_claims(args):
     """Summary of the claims ledger: verdict counts per document."""
     import generated
     path = pathlib.Path(generated.__file__).resolve().parent / "claims.json"
-    data = json.loads(path.read_text())["claims"]
+    ledger = json.loads(path.read_text())
+    data = ledger["claims"]
     sources = sorted({c["id"].split(":")[0] for c in data})
-    verdicts = ("holds", "typo", "wrong", "not-reproducible", "needs-assumption", "unverifiable")
+    verdicts = [v["verdict"] for v in ledger["verdicts"]]      # in ledger order
     print(f"{'document':<10}" + "".join(f"{v:>18}" for v in verdicts) + f"{'total':>8}")
     for s in sources:
         rows = [c for c in data if c["id"].startswith(s + ":")]

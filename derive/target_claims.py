@@ -10,7 +10,7 @@ def files():
     with step("claims ledger"):
         rows = _claims.collect()
     counts = {v: sum(1 for c in rows if c.verdict == v) for v in _claims.VERDICTS}
-    data = {"claims": [c.as_json() for c in rows]}
+    data = {"claims": [c.as_json() for c in rows], "verdicts": _claims.verdict_table()}
     return {
         "CLAIMS.md": ("claims/CLAIMS.md.j2", {"claims": rows, "counts": counts,
                                               "verdicts": _claims.verdict_table()}),

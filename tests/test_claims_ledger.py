@@ -8,8 +8,9 @@ import pathlib
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-LEDGER = json.loads((ROOT / "generated" / "claims.json").read_text())["claims"]
-VERDICTS = ("holds", "typo", "wrong", "not-reproducible", "needs-assumption", "unverifiable")
+DATA = json.loads((ROOT / "generated" / "claims.json").read_text())
+LEDGER = DATA["claims"]
+VERDICTS = tuple(v["verdict"] for v in DATA["verdicts"])
 
 REQUIRED = (
     [f"thesis:(2.{k})" for k in range(1, 8)] + [f"thesis:(3.{k})" for k in range(1, 13)]
@@ -66,6 +67,20 @@ def test_markdown_lists_every_claim():
     md = (ROOT / "generated" / "CLAIMS.md").read_text()
     for claim in LEDGER:
         assert f"`{claim['id']}`" in md
+
+
+def test_verdicts_have_one_source():
+    """claims.json lists derive.claims' verdicts in their order, each with its meaning, and
+    CLAIMS.md explains and counts the same ones."""
+    from derive import claims
+    assert VERDICTS == claims.VERDICTS
+    assert all(v["meaning"].strip() for v in DATA["verdicts"])
+    md = (ROOT / "generated" / "CLAIMS.md").read_text()
+    prose = " ".join(md.split())
+    for v in DATA["verdicts"]:
+        assert f"**{v['verdict']}** ({v['meaning']})" in prose
+        count = sum(c["verdict"] == v["verdict"] for c in LEDGER)
+        assert f"| {v['verdict']} | {count} |" in md
 
 
 def test_notes_print_no_round_off_digits():

@@ -7,9 +7,11 @@ people) and ``generated/claims.json`` (for machines). A claim's verdict must com
 run here, and ``test`` names the test that re-checks it.
 
 Verdicts are one word each; :data:`VERDICT_TABLE` is their one source (word, meaning, rank), and
-the ledger renders it into ``generated/CLAIMS.md``. Choosing one: a slip whose
-intended, correct meaning is clear is a typo, not wrong; not-reproducible is for reported results
-(numbers, simulation outcomes); a needs-assumption note says which choice decides it.
+the ledger renders it into ``generated/CLAIMS.md`` and ``generated/claims.json`` (key
+``"verdicts"``, in ledger order), from where ``bikegen claims`` and the tests read it. Choosing
+one: a slip whose intended, correct meaning is clear is a typo, not wrong; not-reproducible is
+for reported results (numbers, simulation outcomes); a needs-assumption note says which choice
+decides it.
 """
 
 import dataclasses
