@@ -15,6 +15,9 @@ from hypothesis import given, settings, strategies as st
 from bicycles import random_bicycle
 from derive import charpoly, hand, identities, parameters as par
 from derive.claims import thesis
+from derive.claims.thesis import appendix_c, chapter2, numeric, reference
+from derive.claims.thesis.quartics import (fact_conditions, hurwitz_minors, lienard_chipart,
+                                           random_quartics)
 from derive.references import pozza2009 as pz
 
 B = par.BY_NAME
@@ -100,7 +103,7 @@ def test_ledger_verdicts(ledger):
 # -- ch. 1 ----------------------------------------------------------------------------------------
 @pytest.mark.derive
 def test_chapter1_dof(ledger):
-    m = thesis.model()
+    m = reference.model()
     q_e = {qi: 0 for qi in m.q}
     q_e[m.q[4]] = B["lam"]
     rank = m.constraint_matrix.xreplace(q_e).applyfunc(sp.trigsimp).rank()
@@ -112,7 +115,7 @@ def test_chapter1_dof(ledger):
 @pytest.mark.derive
 def test_chapter1_tangent_coordinates(ledger):
     """The dependent speeds follow from roll, steer and rear wheel rates, not the other way."""
-    m = thesis.model()
+    m = reference.model()
     q_e = {qi: 0 for qi in m.q}
     q_e[m.q[4]] = B["lam"]
     A = m.constraint_matrix.xreplace(q_e).applyfunc(sp.trigsimp)
@@ -124,7 +127,7 @@ def test_chapter1_tangent_coordinates(ledger):
 
 @pytest.mark.derive
 def test_chapter1_rolling_rear(ledger):
-    m = thesis.model()
+    m = reference.model()
     q, u = m.q, m.u
     sol = sp.solve(list((m.constraint_matrix * sp.Matrix(u))[:2, :]), [u[0], u[1]], dict=True)[0]
     theta, phid = -q[2], -(u[4] + u[5])
@@ -140,14 +143,14 @@ def test_chapter1_rolling_rear(ledger):
 def test_chapter2_reconstruction(ledger):
     """g is independent of X_r, Y_r, theta_r, phi_f, phi_r (1e-9 relative); f is not independent
     of theta_r: the contact-point rates turn with the heading."""
-    acc = thesis.reduced_system()
-    base = acc(*thesis.STATE)
+    acc = numeric.reduced_system()
+    base = acc(*chapter2.STATE)
     scale = np.abs(base).max()
     assert scale > 1e-3
-    for shift in thesis.SHIFTS:
-        assert np.abs(acc(*thesis.STATE, extra=shift) - base).max() < 1e-9 * scale
-    u0 = acc.speeds(*thesis.STATE)
-    u1 = acc.speeds(*thesis.STATE, extra={2: 0.9})
+    for shift in chapter2.SHIFTS:
+        assert np.abs(acc(*chapter2.STATE, extra=shift) - base).max() < 1e-9 * scale
+    u0 = acc.speeds(*chapter2.STATE)
+    u1 = acc.speeds(*chapter2.STATE, extra={2: 0.9})
     # heading turned by 0.9 rad: (u1, u2) rotate by 0.9, |(u1, u2)| unchanged, u3, u8 unchanged
     rot = np.array([[math.cos(0.9), -math.sin(0.9)], [math.sin(0.9), math.cos(0.9)]])
     assert np.allclose(u1[:2], rot @ u0[:2], rtol=1e-9, atol=1e-12)
@@ -164,8 +167,8 @@ def test_chapter2_nonlinear_linearization(ledger):
     g(0, 0, V/a_r) = 0, dg1 = 0, dg2/dphidot_r = 0, dg2/dz = -M^-1 K, dg2/dzdot = -M^-1 C
     (1e-6 relative to the largest entry)."""
     for speed in (3.0, 7.0):
-        nl = thesis.numeric_linearization(speed)
-        mk, mc = thesis.linear_prediction(speed)
+        nl = numeric.numeric_linearization(speed)
+        mk, mc = numeric.linear_prediction(speed)
         J = nl["J"]
         scale = max(np.abs(mk).max(), np.abs(mc).max())
         assert np.abs(nl["g0"]).max() < 1e-9 * scale
@@ -264,11 +267,11 @@ def _stable(roots):
 def test_section31_quartic_criteria(ledger):
     """All four Lienard-Chipart variants and Routh-Hurwitz agree with numpy.roots on seeded
     random quartics; positive coefficients are necessary, not sufficient."""
-    for a, _ in thesis.random_quartics(count=800, seed=5):
+    for a, _ in random_quartics(count=800, seed=5):
         s = _stable(np.roots(a))
         for variant in (1, 2, 3, 4):
-            assert thesis.lienard_chipart(a, variant) == s
-        assert all(x > 0 for x in thesis.hurwitz_minors(a)) == s
+            assert lienard_chipart(a, variant) == s
+        assert all(x > 0 for x in hurwitz_minors(a)) == s
         if s:
             assert np.all(a > 0)
     a = np.ones(5)
@@ -305,8 +308,8 @@ def test_lienard_chipart_property(q):
     found = np.roots(a)
     s = _stable(found)
     assert s == _stable(roots)     # real parts are >= 1e-2 from 0: numpy.roots gets the signs
-    assert all(thesis.lienard_chipart(a, k) == s for k in (1, 2, 3, 4))
-    assert thesis.fact_conditions(a) == s
+    assert all(lienard_chipart(a, k) == s for k in (1, 2, 3, 4))
+    assert fact_conditions(a) == s
     if s:
         assert a[2] > 0                      # the Osservazione
 
@@ -318,9 +321,9 @@ def test_section31_fact_and_remark(ledger):
     Dt4 = a[3] * D2 - a[1]**2 * a[4]
     assert sp.expand(a[3] * D2 - (Dt4 + a[1]**2 * a[4])) == 0          # proof of the Fatto
     assert sp.expand(a[1] * a[2] - (D2 + a[0] * a[3])) == 0            # Osservazione
-    for ar, roots in thesis.random_quartics(count=800, seed=9):
+    for ar, roots in random_quartics(count=800, seed=9):
         s = _stable(roots)
-        assert thesis.fact_conditions(ar) == s
+        assert fact_conditions(ar) == s
         if s:
             assert ar[2] > 0
     assert verdict_of(ledger, "thesis:3.1.1-fact") == "holds"
@@ -332,7 +335,7 @@ def test_section31_fact_and_remark(ledger):
 def test_section312_speed_structure(linearized, ledger):
     assert zero(linearized["K2"][0, 0]) and zero(linearized["K2"][1, 0])
     # exact at a rational point: det K is e0 + e2 v^2 with our e0, e2
-    _, coef = thesis.ours()
+    _, coef = reference.ours()
     K = B["g"] * linearized["K0"] + v**2 * linearized["K2"]
     rng = random.Random(4)
     pt = identities.random_point(rng)
@@ -446,7 +449,7 @@ def test_appendix_A_definitions(linearized, ledger):
 # -- App. B ---------------------------------------------------------------------------------------
 @pytest.mark.derive
 def test_appendix_B_coefficients(linearized, ledger):
-    _, coef = thesis.ours()
+    _, coef = reference.ours()
     for printed, name in ((pz.a0, "a0"), (pz.b1, "b1"), (pz.c0, "c0"), (pz.d1, "d1"),
                           (pz.d3, "d3"), (pz.e0, "e0"), (pz.e2, "e2")):
         assert zero(hand.to_benchmark(printed) - coef[name]), name
@@ -494,8 +497,8 @@ def test_unverifiable_references(ledger):
 # -- App. C and ch. 3.2 -------------------------------------------------------------------------
 @pytest.mark.derive
 def test_appendix_C_primitive(linearized, ledger):
-    _, coef = thesis.ours()
-    prim, prim_w = thesis.primitive(), thesis.primitive(with_wheels=True)
+    _, coef = reference.ours()
+    prim, prim_w = reference.primitive(), reference.primitive(with_wheels=True)
 
     def mapped(e, sub):
         return hand.to_benchmark(e).xreplace(sub)
@@ -514,14 +517,14 @@ def test_appendix_C_primitive(linearized, ledger):
     delta_w = coef["d1"].xreplace(prim_w) * v + coef["d3"].xreplace(prim_w) * v**3
     assert zero(mapped(pz.C_delta_wheels, prim_w) - delta_w)
     # beta < 0 for a physical primitive bicycle (exact rationals)
-    cex = thesis.beta_counterexample()
+    cex = appendix_c.beta_counterexample()
     IH = sp.Matrix([[cex[B["IHxx"]], cex[B["IHxz"]]], [cex[B["IHxz"]], cex[B["IHzz"]]]])
     assert IH.det() >= 0 and cex[B["IHyy"]] <= cex[B["IHxx"]] + cex[B["IHzz"]]
     b1_cex = coef["b1"].xreplace({**prim, **cex})
     assert sp.nsimplify(b1_cex) < 0
-    assert float(coef["b1"].xreplace(thesis._made(prim))) > 0
+    assert float(coef["b1"].xreplace(reference.made(prim))) > 0
     # delta with wheels positive only above a speed (benchmark made primitive)
-    pt = thesis._made(prim_w)
+    pt = reference.made(prim_w)
     d1, d3 = float(coef["d1"].xreplace(pt)), float(coef["d3"].xreplace(pt))
     assert d1 < 0 < d3
     assert verdict_of(ledger, "thesis:C.alpha") == "typo"
@@ -539,8 +542,8 @@ def test_appendix_C_primitive(linearized, ledger):
 def test_section32_epsilon_positive(linearized, ledger):
     """From the primitive bicycle with wheels, a positive steer tilt alone makes epsilon negative
     (App. B's own e2 and ours): the printed 'positive or negative' is wrong."""
-    _, coef = thesis.ours()
-    sub = thesis.primitive(with_wheels=True)
+    _, coef = reference.ours()
+    sub = reference.primitive(with_wheels=True)
     sub.pop(B["lam"])
     # keep d = 0 for lam != 0: xH such that u_A = 0 (c = 0)
     mA = B["mH"] + B["mF"]
