@@ -14,6 +14,7 @@ control = pytest.importorskip("control")
 
 from derive import plant as model  # noqa: E402
 from derive.claims import paper  # noqa: E402
+from derive.claims.paper import kinematics, rocking_design, simulations  # noqa: E402
 from derive.references import chidzonga_eitelberg as R  # noqa: E402
 from generated import plant  # noqa: E402
 from bikegen import rocking  # noqa: E402
@@ -92,7 +93,7 @@ def test_tilt_model(ledger):
     yaw = model.v_r * sp.tan(model.phi) / model.b
     assert sp.simplify(res["dropped"] - (M * l**2 + S["Iyy"] - S["Izz"]) / model.J * yaw**2
                        * sp.sin(model.theta) * sp.cos(model.theta)) == 0
-    assert 0 < abs(paper.tilt_check()["ratio_at_fig8"]) < 0.01
+    assert 0 < abs(kinematics.tilt_check()["ratio_at_fig8"]) < 0.01
 
 
 def test_state_model(ledger):
@@ -183,7 +184,7 @@ def test_omega0_and_b2(ledger):
     for J, rounds in ((50.0, False), (75.0, True), (110.0, True), (130.0, False)):
         A, _ = plant.jacobians(np.zeros(4), np.zeros(2), dict(p, J=J))
         assert (round(math.sqrt(A[1, 0])) == 3) == rounds
-    lo, hi = paper.omega0_J_range()
+    lo, hi = rocking_design.omega0_J_range()
     assert abs(lo - 60.06) < 0.01 and abs(hi - 117.72) < 0.01
 
 
@@ -221,7 +222,7 @@ def test_design_numbers(ledger):
 def test_sec4_closed_loop_poles(ledger):
     verdicts(ledger, **{"paper:sec4-closed-loop": "needs-assumption"})
     poles = np.sort_complex(rocking.rocking_closed_loop(nominal()).poles())
-    np.testing.assert_allclose(poles, paper.rocking_poles(), atol=1e-9)
+    np.testing.assert_allclose(poles, simulations.rocking_poles(), atol=1e-9)
     assert np.min(np.abs(poles)) < 1e-9                 # the hidden mode at s = 0
     rest = poles[np.abs(poles) > 1e-9]
     assert (rest.real < -2.0).all()
@@ -237,9 +238,9 @@ def test_fig8_claims(ledger):
     assert res["peak"][0] < 0.01                         # |theta| < 0.6 deg at A = 0.05
     # the loss of stability with the generated kernels, against the ledger's CasADi run
     a_gen = rocking.instability_amplitude(nominal(), tol=1e-3)
-    assert abs(a_gen - 0.1264) < 2e-3 and abs(a_gen - paper.instability_amplitude()) < 2e-3
+    assert abs(a_gen - 0.1264) < 2e-3 and abs(a_gen - simulations.instability_amplitude()) < 2e-3
     # the dependence on the choices: slower motor or longer reference period
-    sweep = paper.fig8_sweep()
+    sweep = simulations.fig8_sweep()
     assert sweep[("tau2", 0.2)][0] is False and sweep[("half_period", 20.0)][0] is False
     assert sweep[("half_period", 10.0)][0] is True and sweep[("tau2", 0.1)][0] is True
     assert not any(v[1] for v in sweep.values())
@@ -268,7 +269,7 @@ def test_sec5_stability(ledger):
     b_g_k = p["b"] * p["g"] / 2.3
     assert abs(b_g_k - 5.1183) < 1e-4
     assert rocking.sec5_margin(0.98 * b_g_k, p) > 0 > rocking.sec5_margin(1.02 * b_g_k, p)
-    (lo, hi), = paper.sec5_speeds()
+    (lo, hi), = simulations.sec5_speeds()
     assert abs(lo - b_g_k) < 1e-4 and 60 < hi < 100
     res = rocking.simulate_sec5(np.array([-3.0, 1.0, 3.0, 7.0, 15.0]), p)
     assert res["stable"].tolist() == [False, False, False, True, True]

@@ -1,10 +1,11 @@
 """The claims ledger: every printed equation or reported result of the source documents, with a
 verdict computed by checking it against the project's own derivations.
 
-Each checking module (``derive.claims.<document>``) exposes ``claims()`` returning a list of
-:class:`Claim`; ``derive.target_claims`` renders them into ``generated/CLAIMS.md`` (for
-people) and ``generated/claims.json`` (for machines). A claim's verdict must come out of a check
-run here, and ``test`` names the test that re-checks it.
+Each checking package (``derive.claims.<document>``: one module per part of the document, and
+shared helpers) exposes ``claims()`` returning a list of :class:`Claim`;
+``derive.target_claims`` renders them into ``generated/CLAIMS.md`` (for people) and
+``generated/claims.json`` (for machines). A claim's verdict must come out of a check run here,
+and ``test`` names the test that re-checks it.
 
 Verdicts are one word each; :data:`VERDICT_TABLE` is their one source (word, meaning, rank), and
 the ledger renders it into ``generated/CLAIMS.md`` and ``generated/claims.json`` (key
@@ -55,10 +56,10 @@ def verdict_table():
     return [{"verdict": v.word, "meaning": v.meaning} for v in VERDICT_TABLE]
 
 
-#: Checking modules, in ledger order.
+#: Checking packages, in ledger order.
 DOCUMENTS = ("derive.claims.paper", "derive.claims.thesis")
 
-#: Checking modules that need none of the Whipple derivation (the paper's plant is its own
+#: Checking packages that need none of the Whipple derivation (the paper's plant is its own
 #: model): :func:`prefetch` can run them in another process while the derivation runs here.
 INDEPENDENT = ("derive.claims.paper",)
 

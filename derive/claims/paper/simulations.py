@@ -1,0 +1,111 @@
+"""Simulations and closed loops for the claims of Sec. 4 (Fig. 8) and Sec. 5 (Fig. 10) of
+Chidzonga & Eitelberg, "Controlling velocity and steering for bicycle stabilization" (printed
+forms: derive.references.chidzonga_eitelberg): the paper's loops as bikegen.rocking wires them,
+run on the plant of derive.plant.
+
+The plant is stepped with a CasADi function built from derive.plant (the graph the kernels are
+printed from), not with generated/, so that the ledger does not depend on a previous run of the
+code generator. This is the only module of the ledger that imports bikegen."""
+
+import functools
+
+import numpy as np
+
+from ... import plant as P
+
+
+@functools.lru_cache(maxsize=None)
+def _rk4_function():
+    from ... import target_plant
+    return target_plant.functions()[2]
+
+
+def stepper(p=None):
+    """step(x, u, dt) from the CasADi RK4 of derive.plant (rows of x and u)."""
+    p = dict(P.NOMINAL if p is None else p)
+    pv = np.array([p[k] for k in P.NAMES], dtype=float)
+    rk4 = _rk4_function()
+    maps = {}
+
+    def step(x, u, dt):
+        n = x.shape[0]
+        if n not in maps:
+            maps[n] = rk4.map(n)
+        out = maps[n](x.T, u.T, np.repeat(pv[:, None], n, axis=1), dt)
+        return np.array(out).T.reshape(x.shape)
+    return step
+
+
+def _params(**changes):
+    p = dict(P.NOMINAL)
+    p.update(changes)
+    return p
+
+
+def fig8_outcome(half_period=None, **changes):
+    """(stable at A = 0.0999, stable at A = 0.4) of the rocking loop for a choice."""
+    from bikegen import rocking
+    kw = {} if half_period is None else {"half_period": half_period}
+    if half_period is not None:
+        kw["t_end"] = max(rocking.FIG8["t_end"], 3 * half_period)
+    p = _params(**changes)
+    res = rocking.simulate_rocking(np.array([0.0999, 0.4]), p, step=stepper(p), record=False,
+                                   **kw)
+    return bool(res["stable"][0]), bool(res["stable"][1])
+
+
+#: The choices swept for the Fig. 8 claims: reference half-periods (s), tau2 (s), J (kg m^2).
+FIG8_SWEEP = {"half_period": (1.0, 2.5, 5.0, 10.0, 20.0), "tau2": (0.01, 0.05, 0.1, 0.2),
+              "J": (60.0, 75.0, 90.0)}
+
+
+@functools.lru_cache(maxsize=None)
+def fig8_sweep():
+    out = {}
+    for hp in FIG8_SWEEP["half_period"]:
+        out[("half_period", hp)] = fig8_outcome(half_period=hp)
+    for tau in FIG8_SWEEP["tau2"]:
+        out[("tau2", tau)] = fig8_outcome(tau2=tau)
+    for Jv in FIG8_SWEEP["J"]:
+        out[("J", Jv)] = fig8_outcome(J=Jv)
+    return out
+
+
+@functools.lru_cache(maxsize=None)
+def instability_amplitude():
+    from bikegen import rocking
+    p = _params()
+    return rocking.instability_amplitude(p, tol=1e-3, step=stepper(p))
+
+
+def _sym_jacobians():
+    A, B = P.jacobians()
+    f = __import__("sympy").lambdify((P.STATE, P.INPUT, P.SYMBOLS), (A, B), "numpy")
+
+    def jac(x, u, p):
+        pv = [p[k] for k in P.NAMES]
+        Am, Bm = f(list(x), list(u), pv)
+        return np.array(Am, dtype=float), np.array(Bm, dtype=float)
+    return jac
+
+
+@functools.lru_cache(maxsize=None)
+def rocking_poles():
+    from bikegen import rocking
+    cl = rocking.rocking_closed_loop(_params(), jacobians=_sym_jacobians())
+    return np.sort_complex(cl.poles())
+
+
+@functools.lru_cache(maxsize=None)
+def sec5_speeds(k=2.3, tau1=None):
+    from bikegen import rocking
+    p = _params() if tau1 is None else _params(tau1=tau1)
+    return tuple(rocking.sec5_stable_speeds(p, k=k, n=60, jacobians=_sym_jacobians()))
+
+
+@functools.lru_cache(maxsize=None)
+def sec5_simulation():
+    from bikegen import rocking
+    p = _params()
+    v = np.array([-3.0, 1.0, 3.0, 7.0, 15.0])
+    return v, rocking.simulate_sec5(v, p, step=stepper(p))["stable"]
