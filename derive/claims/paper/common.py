@@ -1,8 +1,8 @@
 """The set-up shared by the checks of Chidzonga & Eitelberg, "Controlling velocity and steering
-for bicycle stabilization" (printed forms: derive.references.chidzonga_eitelberg): the symbols
-of the model (derive.plant, derived from the paper's own assumptions) and of the paper, the
-exact zero test, the paper's shorthand mu and omega0, an operating point and the model's
-Jacobians there."""
+for bicycle stabilization" (printed forms: derive.references.chidzonga_eitelberg): the model
+under check, ``P`` (derive.plant, derived from the paper's own assumptions; the other modules
+take it from here), its symbols and the paper's, the exact zero test, the paper's shorthand mu
+and omega0, an operating point and the model's Jacobians there."""
 
 import functools
 

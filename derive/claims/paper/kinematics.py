@@ -8,9 +8,8 @@ import math
 
 import sympy as sp
 
-from ... import plant as P
 from ...references import chidzonga_eitelberg as R
-from .common import J, M, b, is_zero, l, ph, th, vr
+from .common import P, J, M, b, is_zero, l, ph, th, vr
 from .ledger import adder, holds_if
 
 

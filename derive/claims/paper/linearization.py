@@ -10,10 +10,9 @@ import math
 
 import sympy as sp
 
-from ... import plant as P
 from ...references import chidzonga_eitelberg as R
-from .common import (J, M, a, b, c1, c2, l, ph, s, tau1, tau2, th, thd, vr, all_zero, equilibrium,
-                     is_zero, jacobians_at_equilibrium, paper_shorthand)
+from .common import (P, J, M, a, b, c1, c2, l, ph, s, tau1, tau2, th, thd, vr, all_zero,
+                     equilibrium, is_zero, jacobians_at_equilibrium, paper_shorthand)
 from .ledger import adder, holds_if
 
 

@@ -7,10 +7,9 @@ with the nonlinear Fig. 8 claims; symbolic on the model's linearization
 import numpy as np
 import sympy as sp
 
-from ... import plant as P
 from ...references import chidzonga_eitelberg as R
 from .. import fixed_complex
-from .common import c2, is_zero, jacobians_at_equilibrium, s, tau2
+from .common import P, c2, is_zero, jacobians_at_equilibrium, s, tau2
 from .ledger import adder, holds_if
 from .linearization import check_transfer_functions, numbers
 from .simulations import FIG8_SWEEP, fig8_sweep, instability_amplitude, rocking_poles

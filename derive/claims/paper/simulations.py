@@ -11,7 +11,7 @@ import functools
 
 import numpy as np
 
-from ... import plant as P
+from .common import P
 
 
 @functools.lru_cache(maxsize=None)

@@ -6,9 +6,8 @@ at which the loop is stable; symbolic, on the linearized loop and by simulation
 
 import sympy as sp
 
-from ... import plant as P
 from ...references import chidzonga_eitelberg as R
-from .common import J, M, a, b, g, is_zero, l, s, vr
+from .common import P, J, M, a, b, g, is_zero, l, s, vr
 from .ledger import adder, holds_if
 from .simulations import sec5_simulation, sec5_speeds
 

@@ -4,9 +4,8 @@ the rolling constraints of the rear wheel; checked on the nonlinear model of der
 
 import sympy as sp
 
-from ... import whipple
 from .ledger import claim
-from .reference import B, model
+from .reference import B, model, whipple
 
 
 def claims():

@@ -9,8 +9,7 @@ import functools
 import numpy as np
 import sympy as sp
 
-from ... import whipple
-from .reference import B, benchmark_point, model, ours
+from .reference import B, benchmark_point, model, ours, whipple
 
 
 @functools.lru_cache(maxsize=None)

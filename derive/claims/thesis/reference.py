@@ -2,7 +2,8 @@
 derive.references.pozza2009): the Whipple model (derive.whipple), our M, C1, K0, K2
 (derive.linearize) and characteristic polynomial coefficients (derive.charpoly), the benchmark
 point, and the primitive bicycle of ch. 3.2 and App. C. ``B`` maps the benchmark parameters' names
-to their symbols, ``v`` is the speed."""
+to their symbols, ``v`` is the speed. The model's modules (derive.whipple, derive.parameters) are
+imported here only; the other modules take ``whipple`` from here."""
 
 import functools
 
