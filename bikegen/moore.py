@@ -1,7 +1,7 @@
 """The benchmark parameters (Meijaard et al. 2007, Table 1) converted to the parameters of
 Moore (2012), Sec. 2.3, the parametrization of the nonlinear model in Moore's coordinates.
 
-Frames (Moore 2012; derive/whipple.py): C the rear frame, pitched by q5 so that C.z is the
+Frames (Moore 2012; derive/models/whipple.py): C the rear frame, pitched by q5 so that C.z is the
 steer axis (pointing down), D the rear wheel, E the front frame, F the front wheel. Upright,
 C and E are the benchmark axes turned by the steer axis tilt lam about y, so that
 
@@ -22,7 +22,7 @@ d2 = w s + (rR - rF) c (c_t the trail); l1 = xB c - (zB + rR) s, l2 = xB s + (zB
 l3 = (xH - w) c - (zH + rF) s, l4 = (xH - w) s + (zH + rF) c; and the inertia I' = R I R^T
 with R the rotation by lam about y, e.g. ic11 = c^2 IBxx + s^2 IBzz - 2 s c IBxz,
 ic33 = s^2 IBxx + c^2 IBzz + 2 s c IBxz, ic31 = s c (IBxx - IBzz) + (c^2 - s^2) IBxz. These are
-the vectors of derive/whipple.py written in C and E (e.g. so - do = (w + c_t) C0.x + rR C0.z,
+the vectors of derive/models/whipple.py written in C and E (e.g. so - do = (w + c_t) C0.x + rR C0.z,
 whose C.x component is d1), and agree with DynamicistToolKit's ``benchmark_to_moore`` (the
 conversion BicycleParameters uses; tests/data/make_moore_reference.py).
 """

@@ -8,8 +8,9 @@ import pathlib
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-LEDGER = json.loads((ROOT / "generated" / "claims.json").read_text())["claims"]
-VERDICTS = ("holds", "typo", "wrong", "not-reproducible", "needs-assumption", "unverifiable")
+DATA = json.loads((ROOT / "generated" / "claims.json").read_text())
+LEDGER = DATA["claims"]
+VERDICTS = tuple(v["verdict"] for v in DATA["verdicts"])
 
 REQUIRED = (
     [f"thesis:(2.{k})" for k in range(1, 8)] + [f"thesis:(3.{k})" for k in range(1, 13)]
@@ -68,6 +69,20 @@ def test_markdown_lists_every_claim():
         assert f"`{claim['id']}`" in md
 
 
+def test_verdicts_have_one_source():
+    """claims.json lists derive.claims' verdicts in their order, each with its meaning, and
+    CLAIMS.md explains and counts the same ones."""
+    from derive import claims
+    assert VERDICTS == claims.VERDICTS
+    assert all(v["meaning"].strip() for v in DATA["verdicts"])
+    md = (ROOT / "generated" / "CLAIMS.md").read_text()
+    prose = " ".join(md.split())
+    for v in DATA["verdicts"]:
+        assert f"**{v['verdict']}** ({v['meaning']})" in prose
+        count = sum(c["verdict"] == v["verdict"] for c in LEDGER)
+        assert f"| {v['verdict']} | {count} |" in md
+
+
 def test_notes_print_no_round_off_digits():
     """generated/ must not depend on the CPU: a note states round-off as a bound, never its
     digits (3.2e-15 on one machine is 1.3e-15 on another), and never a rounded ``-0.000``."""
@@ -86,3 +101,11 @@ def test_ledger_number_formats():
     assert fixed(-0.0004, 3) == "0.000" and fixed(-0.0006, 3) == "-0.001"
     assert fixed_complex(complex(-4e-12, -3e-13)) == "0.000+0.000j"
     assert fixed_complex(complex(-4.5621, -8.2071)) == "-4.562-8.207j"
+
+
+def test_worst_verdict_order():
+    from derive.claims import SEVERITY, VERDICTS, worst
+    assert worst("holds", "typo", "needs-assumption") == "typo"
+    assert worst("holds", "needs-assumption") == "needs-assumption"
+    assert worst("typo", "wrong") == "wrong"
+    assert set(VERDICTS) - set(SEVERITY) == {"unverifiable"}

@@ -1,8 +1,8 @@
 """Chidzonga & Eitelberg, "Controlling velocity and steering for bicycle stabilization":
 eqs. (1)-(27) and the Appendix transcribed EXACTLY as printed, misprints included.
 
-Used only by ``derive.claims.paper`` to check them against ``derive.plant``. Symbols are those
-of ``derive.plant`` where the paper's symbol means the same thing (M, a, b, l, g, J, c1, c2,
+Used only by ``derive.claims.paper`` to check them against ``derive.models.plant``. Symbols are those
+of ``derive.models.plant`` where the paper's symbol means the same thing (M, a, b, l, g, J, c1, c2,
 tau1, tau2, theta, phi, v_r); the paper's own shorthands (x1..x4, omega0, mu, the Laplace
 variable s, the controller gains) are defined here. Where the paper writes a derivative inside
 an expression, as in ``(x3')`` of (9b), it is the symbol ``x3_d``.

@@ -1,7 +1,7 @@
 /* C test of the generated plant kernels (generated/c/bikegen_plant.{h,c}).
  *
  * Reference values at x = (0.1, -0.2, 0.5, 0.3), u = (3, 0.5) with the nominal parameters,
- * computed in Python from the SymPy model derive/plant.py (f, A, B evaluated with 25 digits;
+ * computed in Python from the SymPy model derive/models/plant.py (f, A, B evaluated with 25 digits;
  * the RK4 step with the lambdified model, dt = 0.01 s), independently of the generated code.
  * Checks f, the Jacobians and one RK4 step (1e-12 relative + 1e-14 absolute), batches with one
  * parameter set and with one per point, output aliasing x, and the error codes.
