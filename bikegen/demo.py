@@ -32,9 +32,9 @@ def main(argv=None):
                                path=path)
     print(f"  figure: {path}")
 
-    from . import nonlinear
+    from . import whipple_nonlinear
     path = out / "benchmark_release.png"
-    nonlinear.release_figure(path)
+    whipple_nonlinear.release_figure(path)
     print("Nonlinear model: released with a roll-rate perturbation at 5 m/s (self-stable) and "
           "3 m/s (weave unstable)")
     print(f"  figure: {path}")
