@@ -95,15 +95,16 @@ def _json_filter(data, banner):
                       ensure_ascii=False)
 
 
-#: Top-level packages of this repository other than derive/ that a derivation could import.
-_PROJECT_PACKAGES = ("bikegen", "generated")
+#: Top-level packages of this repository other than derive/ that a derivation could import
+#: (numerics/ on purpose: procedures shared with the runtime; bikegen/ and generated/ never).
+_PROJECT_PACKAGES = ("bikegen", "generated", "numerics")
 
 
 def imported_project_files(root=None):
     """Files outside derive/ that derive/ imports, transitively, from this repository's other
     packages (``import bikegen.x`` / ``from bikegen import x`` anywhere in derive/, including
-    inside functions): the derivation's inputs beyond derive/ itself. The one-way flow wants
-    this empty (tests/test_flow.py); the cache key covers whatever it holds."""
+    inside functions): the derivation's inputs beyond derive/ itself. The one-way flow allows
+    numerics/ only (tests/test_flow.py); the cache key covers whatever it holds."""
     import ast
     root = root or ROOT
     todo = sorted(p for p in (root / "derive").rglob("*.py") if "__pycache__" not in p.parts)

@@ -128,3 +128,15 @@ def test_runtime_types_no_per_model_table():
                     common = words & names     # a table: mostly one spec list's names
                     assert not (len(common) >= 3 and 2 * len(common) > len(words)), \
                         f"{path.name}:{node.lineno} types {sorted(common)}"
+
+
+def test_derive_imports_nothing_of_the_runtime():
+    """derive/ reaches no module of bikegen/ or generated/ through its imports (followed
+    transitively, also inside functions); it may use the shared procedures of numerics/, which
+    import neither derive nor bikegen."""
+    from derive import codegen
+    reached = codegen.imported_project_files()
+    assert all(p.relative_to(ROOT).parts[0] == "numerics" for p in reached), reached
+    assert ROOT / "numerics" / "loops.py" in reached
+    for path in sorted((ROOT / "numerics").glob("*.py")):
+        assert _imports(path) <= {"math", "numpy", "control"}, path

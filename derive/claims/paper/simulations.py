@@ -1,15 +1,17 @@
 """Simulations and closed loops for the claims of Sec. 4 (Fig. 8) and Sec. 5 (Fig. 10) of
 Chidzonga & Eitelberg, "Controlling velocity and steering for bicycle stabilization" (printed
-forms: derive.references.chidzonga_eitelberg): the paper's loops as bikegen.rocking wires them,
-run on the plant of derive.models.plant.
+forms: derive.references.chidzonga_eitelberg): the paper's loops as numerics.loops wires them
+(the procedures the runtime's bikegen.rocking runs too), on the plant of derive.models.plant.
 
 The plant is stepped with a CasADi function built from derive.models.plant (the graph the kernels are
 printed from), not with generated/, so that the ledger does not depend on a previous run of the
-code generator. This is the only module of the ledger that imports bikegen."""
+code generator; numerics/ imports neither derive nor bikegen, so the flow stays one-way."""
 
 import functools
 
 import numpy as np
+
+from numerics import loops
 
 from .common import P
 
@@ -44,13 +46,11 @@ def _params(**changes):
 
 def fig8_outcome(half_period=None, **changes):
     """(stable at A = 0.0999, stable at A = 0.4) of the rocking loop for a choice."""
-    from bikegen import rocking
     kw = {} if half_period is None else {"half_period": half_period}
     if half_period is not None:
-        kw["t_end"] = max(rocking.FIG8["t_end"], 3 * half_period)
+        kw["t_end"] = max(loops.FIG8["t_end"], 3 * half_period)
     p = _params(**changes)
-    res = rocking.simulate_rocking(np.array([0.0999, 0.4]), p, step=stepper(p), record=False,
-                                   **kw)
+    res = loops.simulate_rocking(np.array([0.0999, 0.4]), p, stepper(p), record=False, **kw)
     return bool(res["stable"][0]), bool(res["stable"][1])
 
 
@@ -73,9 +73,8 @@ def fig8_sweep():
 
 @functools.lru_cache(maxsize=None)
 def instability_amplitude():
-    from bikegen import rocking
     p = _params()
-    return rocking.instability_amplitude(p, tol=1e-3, step=stepper(p))
+    return loops.instability_amplitude(p, stepper(p), tol=1e-3)
 
 
 def _sym_jacobians():
@@ -91,21 +90,18 @@ def _sym_jacobians():
 
 @functools.lru_cache(maxsize=None)
 def rocking_poles():
-    from bikegen import rocking
-    cl = rocking.rocking_closed_loop(_params(), jacobians=_sym_jacobians())
+    cl = loops.rocking_closed_loop(_params(), _sym_jacobians(), [s.name for s in P.STATE])
     return np.sort_complex(cl.poles())
 
 
 @functools.lru_cache(maxsize=None)
 def sec5_speeds(k=2.3, tau1=None):
-    from bikegen import rocking
     p = _params() if tau1 is None else _params(tau1=tau1)
-    return tuple(rocking.sec5_stable_speeds(p, k=k, n=60, jacobians=_sym_jacobians()))
+    return tuple(loops.sec5_stable_speeds(p, _sym_jacobians(), k=k, n=60))
 
 
 @functools.lru_cache(maxsize=None)
 def sec5_simulation():
-    from bikegen import rocking
     p = _params()
     v = np.array([-3.0, 1.0, 3.0, 7.0, 15.0])
-    return v, rocking.simulate_sec5(v, p, step=stepper(p))["stable"]
+    return v, loops.simulate_sec5(v, p, stepper(p))["stable"]
