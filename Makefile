@@ -6,6 +6,9 @@ STAMP  := $(VENV)/.bikegen-installed
 CC     ?= cc
 CSTRICT := -std=c99 -Wall -Wextra -Werror -pedantic
 GEN_C  := generated/c/bikegen_whipple.c generated/c/bikegen_whipple.h
+# the hand-written numerics the generated C calls, compiled into every C program
+CSRC   := $(wildcard csrc/*.c) $(wildcard csrc/*.h)
+CSRC_C := $(wildcard csrc/*.c)
 BUILD  := build/c
 
 .PHONY: all derive derive-check test test-c test-py demo bench clean lib sanitize
@@ -46,13 +49,13 @@ $(DERIVE_STAMP): $(EXPR_STAMP) $(RENDER_INPUTS)
 derive-check: $(STAMP)
 	$(PY) -m derive.codegen --check --no-cache
 
-$(BUILD)/test_whipple: tests/c/test_whipple.c $(GEN_C)
+$(BUILD)/test_whipple: tests/c/test_whipple.c $(GEN_C) $(CSRC)
 	mkdir -p $(BUILD)
-	$(CC) $(CSTRICT) -O2 -Igenerated/c -Itests/c -o $@ tests/c/test_whipple.c generated/c/bikegen_whipple.c -lm
+	$(CC) $(CSTRICT) -O2 -Igenerated/c -Icsrc -Itests/c -o $@ tests/c/test_whipple.c generated/c/bikegen_whipple.c $(CSRC_C) -lm
 
-$(BUILD)/weave_speed: examples/c/weave_speed.c $(GEN_C)
+$(BUILD)/weave_speed: examples/c/weave_speed.c $(GEN_C) $(CSRC)
 	mkdir -p $(BUILD)
-	$(CC) $(CSTRICT) -O2 -Igenerated/c -o $@ examples/c/weave_speed.c generated/c/bikegen_whipple.c -lm
+	$(CC) $(CSTRICT) -O2 -Igenerated/c -Icsrc -o $@ examples/c/weave_speed.c generated/c/bikegen_whipple.c $(CSRC_C) -lm
 
 test-c: $(STAMP) $(BUILD)/test_whipple $(BUILD)/weave_speed
 	$(PY) tests/c/reference_input.py | $(BUILD)/test_whipple
@@ -76,17 +79,17 @@ bench: lib $(BENCH_STAMP)
 
 # the C tests under AddressSanitizer + UndefinedBehaviorSanitizer, and under valgrind memcheck
 SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g
-$(BUILD)/test_whipple_san: tests/c/test_whipple.c $(GEN_C)
+$(BUILD)/test_whipple_san: tests/c/test_whipple.c $(GEN_C) $(CSRC)
 	mkdir -p $(BUILD)
-	$(CC) $(CSTRICT) -O1 $(SAN) -Igenerated/c -Itests/c -o $@ tests/c/test_whipple.c generated/c/bikegen_whipple.c -lm
+	$(CC) $(CSTRICT) -O1 $(SAN) -Igenerated/c -Icsrc -Itests/c -o $@ tests/c/test_whipple.c generated/c/bikegen_whipple.c $(CSRC_C) -lm
 
-$(BUILD)/test_whipple_nonlinear_san: tests/c/test_whipple_nonlinear.c generated/c/bikegen_whipple_nonlinear.c
+$(BUILD)/test_whipple_nonlinear_san: tests/c/test_whipple_nonlinear.c generated/c/bikegen_whipple_nonlinear.c $(CSRC)
 	mkdir -p $(BUILD)
-	$(CC) $(CSTRICT) -O1 $(SAN) -Igenerated/c -o $@ tests/c/test_whipple_nonlinear.c generated/c/bikegen_whipple_nonlinear.c -lm
+	$(CC) $(CSTRICT) -O1 $(SAN) -Igenerated/c -Icsrc -o $@ tests/c/test_whipple_nonlinear.c generated/c/bikegen_whipple_nonlinear.c $(CSRC_C) -lm
 
-$(BUILD)/test_plant_san: tests/c/test_plant.c generated/c/bikegen_plant.c
+$(BUILD)/test_plant_san: tests/c/test_plant.c generated/c/bikegen_plant.c $(CSRC)
 	mkdir -p $(BUILD)
-	$(CC) $(CSTRICT) -O1 $(SAN) -Igenerated/c -o $@ tests/c/test_plant.c generated/c/bikegen_plant.c -lm
+	$(CC) $(CSTRICT) -O1 $(SAN) -Igenerated/c -Icsrc -o $@ tests/c/test_plant.c generated/c/bikegen_plant.c $(CSRC_C) -lm
 
 sanitize: $(STAMP) $(BUILD)/test_whipple_san $(BUILD)/test_whipple $(BUILD)/test_whipple_nonlinear_san $(BUILD)/test_whipple_nonlinear $(BUILD)/test_plant_san $(BUILD)/test_plant
 	$(PY) tests/c/reference_input.py | $(BUILD)/test_whipple_san
@@ -102,18 +105,18 @@ clean:
 # nonlinear Whipple kernels: C test program, run by `make test-c`
 .PHONY: test-c-nonlinear
 test-c: test-c-nonlinear
-$(BUILD)/test_whipple_nonlinear: tests/c/test_whipple_nonlinear.c generated/c/bikegen_whipple_nonlinear.c generated/c/bikegen_whipple_nonlinear.h
+$(BUILD)/test_whipple_nonlinear: tests/c/test_whipple_nonlinear.c generated/c/bikegen_whipple_nonlinear.c generated/c/bikegen_whipple_nonlinear.h $(CSRC)
 	mkdir -p $(BUILD)
-	$(CC) $(CSTRICT) -O2 -Igenerated/c -o $@ tests/c/test_whipple_nonlinear.c generated/c/bikegen_whipple_nonlinear.c -lm
+	$(CC) $(CSTRICT) -O2 -Igenerated/c -Icsrc -o $@ tests/c/test_whipple_nonlinear.c generated/c/bikegen_whipple_nonlinear.c $(CSRC_C) -lm
 test-c-nonlinear: $(STAMP) $(BUILD)/test_whipple_nonlinear
 	$(PY) tests/c/reference_input.py | $(BUILD)/test_whipple_nonlinear
 
 # controller plant (Chidzonga & Eitelberg): C test program, run by `make test-c`
 .PHONY: test-c-plant
 test-c: test-c-plant
-$(BUILD)/test_plant: tests/c/test_plant.c generated/c/bikegen_plant.c generated/c/bikegen_plant.h
+$(BUILD)/test_plant: tests/c/test_plant.c generated/c/bikegen_plant.c generated/c/bikegen_plant.h $(CSRC)
 	mkdir -p $(BUILD)
-	$(CC) $(CSTRICT) -O2 -Igenerated/c -o $@ tests/c/test_plant.c generated/c/bikegen_plant.c -lm
+	$(CC) $(CSTRICT) -O2 -Igenerated/c -Icsrc -o $@ tests/c/test_plant.c generated/c/bikegen_plant.c $(CSRC_C) -lm
 test-c-plant: $(STAMP) $(BUILD)/test_plant
 	$(BUILD)/test_plant
 
@@ -121,12 +124,12 @@ test-c-plant: $(STAMP) $(BUILD)/test_plant
 SENS_C := generated/c/bikegen_whipple_sensitivity.c generated/c/bikegen_whipple.c
 .PHONY: test-c-sensitivity
 test-c: test-c-sensitivity
-$(BUILD)/test_whipple_sensitivity: tests/c/test_whipple_sensitivity.c $(SENS_C) generated/c/bikegen_whipple_sensitivity.h
+$(BUILD)/test_whipple_sensitivity: tests/c/test_whipple_sensitivity.c $(SENS_C) generated/c/bikegen_whipple_sensitivity.h $(CSRC)
 	mkdir -p $(BUILD)
-	$(CC) $(CSTRICT) -O2 -Igenerated/c -o $@ tests/c/test_whipple_sensitivity.c $(SENS_C) -lm
-$(BUILD)/test_whipple_sensitivity_san: tests/c/test_whipple_sensitivity.c $(SENS_C)
+	$(CC) $(CSTRICT) -O2 -Igenerated/c -Icsrc -o $@ tests/c/test_whipple_sensitivity.c $(SENS_C) $(CSRC_C) -lm
+$(BUILD)/test_whipple_sensitivity_san: tests/c/test_whipple_sensitivity.c $(SENS_C) $(CSRC)
 	mkdir -p $(BUILD)
-	$(CC) $(CSTRICT) -O1 $(SAN) -Igenerated/c -o $@ tests/c/test_whipple_sensitivity.c $(SENS_C) -lm
+	$(CC) $(CSTRICT) -O1 $(SAN) -Igenerated/c -Icsrc -o $@ tests/c/test_whipple_sensitivity.c $(SENS_C) $(CSRC_C) -lm
 test-c-sensitivity: $(STAMP) $(BUILD)/test_whipple_sensitivity
 	$(PY) tests/c/reference_input.py | $(BUILD)/test_whipple_sensitivity
 sanitize: sanitize-sensitivity

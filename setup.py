@@ -1,4 +1,5 @@
-"""Builds the compiled kernels (generated/c/*.c) into bikegen/_kernels*.so, loaded with ctypes.
+"""Builds the compiled kernels (generated/c/*.c, with the numerical routines they call from
+csrc/*.c) into bikegen/_kernels*.so, loaded with ctypes.
 
 The build is optional: without a working C compiler the install still succeeds and bikegen
 falls back to the generated numpy kernels (and says so once at run time).
@@ -35,12 +36,21 @@ class OptionalBuildExt(build_ext):
 
     def _changed_in_parallel(self, compile_one, ext):
         """The compiler's compile(), run on the sources whose object file is missing or older
-        than the source or a header it includes, one compiler process per CPU."""
-        def includes(source):
-            here = os.path.dirname(source)
+        than the source or a header it includes (directly or through another header, found
+        beside the including file or in the include dirs), one compiler process per CPU."""
+        def includes(source, seen=None):
+            seen = set() if seen is None else seen
             with open(source, encoding="utf-8") as fh:
                 names = re.findall(r'^#include "([^"]+)"', fh.read(), re.M)
-            return [os.path.join(here, n) for n in names if os.path.exists(os.path.join(here, n))]
+            for name in names:
+                for base in [os.path.dirname(source)] + list(ext.include_dirs):
+                    path = os.path.join(base, name)
+                    if os.path.exists(path):
+                        if path not in seen:
+                            seen.add(path)
+                            includes(path, seen)
+                        break
+            return sorted(seen)
 
         def stale(source, obj):
             if self.force or not os.path.exists(obj):
@@ -67,11 +77,13 @@ class OptionalBuildExt(build_ext):
         sys.stderr.write(f"bikegen: compiled kernels not built ({exc}); numpy kernels will be used\n")
 
 
+# generated/c: the kernels printed by `make derive`; csrc: the hand-written numerics they call
+# (quartic roots, LU, integrators, argument checks), compiled into the same library.
 kernels = Extension(
     "bikegen._kernels",
-    sources=sorted(glob.glob("generated/c/*.c")),
-    include_dirs=["generated/c"],
-    depends=sorted(glob.glob("generated/c/*.h")),
+    sources=sorted(glob.glob("generated/c/*.c")) + sorted(glob.glob("csrc/*.c")),
+    include_dirs=["generated/c", "csrc"],
+    depends=sorted(glob.glob("generated/c/*.h")) + sorted(glob.glob("csrc/*.h")),
     extra_compile_args=["-std=c99", "-O3", "-ffp-contract=off", "-fno-math-errno"],
     py_limited_api=False,
 )

@@ -31,6 +31,12 @@
  * parameter sets, np = 1 (one set for all points) or np = n (one per point). Every function
  * returns BG_PLANT_OK (0) or an error code (the values of BG_ERR_* in bikegen_whipple.h); on
  * error the outputs are unspecified. Reentrant and thread-safe. Outputs may alias x.
+ *
+ * Build: compile generated/c/bikegen_plant.c with csrc/bg_checks.c (the numerical routines it
+ * calls; compiling every file of csrc/ also works), include paths generated/c and csrc:
+ *   cc -std=c99 -O2 -Igenerated/c -Icsrc my_program.c generated/c/bikegen_plant.c \
+ *      csrc/bg_checks.c -lm
+ * (bikegen's own build adds -ffp-contract=off: no fused multiply-adds, as in numpy.)
  */
 #ifndef BIKEGEN_PLANT_H
 #define BIKEGEN_PLANT_H

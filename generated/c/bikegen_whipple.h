@@ -40,6 +40,13 @@
  *
  * All arrays are row-major and contiguous. Every function returns BG_OK (0) or an error code;
  * on error the outputs are unspecified. Functions are reentrant and thread-safe.
+ *
+ * Build: compile generated/c/bikegen_whipple.c with csrc/bg_checks.c and csrc/bg_roots.c (the
+ * numerical routines it calls; compiling every file of csrc/ also works), include paths
+ * generated/c and csrc:
+ *   cc -std=c99 -O2 -Igenerated/c -Icsrc my_program.c generated/c/bikegen_whipple.c \
+ *      csrc/bg_checks.c csrc/bg_roots.c -lm
+ * (bikegen's own build adds -ffp-contract=off: no fused multiply-adds, as in numpy.)
  */
 #ifndef BIKEGEN_WHIPPLE_H
 #define BIKEGEN_WHIPPLE_H

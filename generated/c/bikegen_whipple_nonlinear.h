@@ -52,6 +52,13 @@
  *
  * Every function returns BG_WNL_OK (0) or an error code; on error the outputs are unspecified
  * (bg_wnl_simulate: rows before stats[3] are valid).
+ *
+ * Build: compile generated/c/bikegen_whipple_nonlinear.c with csrc/bg_checks.c,
+ * csrc/bg_linalg.c, csrc/bg_roots.c and csrc/bg_integrate.c (the numerical routines it calls;
+ * compiling every file of csrc/ also works), include paths generated/c and csrc:
+ *   cc -std=c99 -O2 -Igenerated/c -Icsrc my_program.c generated/c/bikegen_whipple_nonlinear.c \
+ *      csrc/bg_checks.c csrc/bg_linalg.c csrc/bg_roots.c csrc/bg_integrate.c -lm
+ * (bikegen's own build adds -ffp-contract=off: no fused multiply-adds, as in numpy.)
  */
 #ifndef BIKEGEN_WHIPPLE_NONLINEAR_H
 #define BIKEGEN_WHIPPLE_NONLINEAR_H

@@ -19,6 +19,10 @@
  * At a double root (dF/dv = 0, P'(s) = 0) the speed or eigenvalue is not differentiable and
  * the result is +-inf or NaN. Units: d(speed)/d(parameter) in (m/s) per parameter unit;
  * d(eigenvalue)/d(parameter) in (1/s) per parameter unit.
+ *
+ * Build: compile generated/c/bikegen_whipple_sensitivity.c with generated/c/bikegen_whipple.c
+ * and csrc/bg_checks.c, csrc/bg_roots.c (compiling every file of csrc/ also works), include
+ * paths generated/c and csrc (see bikegen_whipple.h).
  */
 #ifndef BIKEGEN_WHIPPLE_SENSITIVITY_H
 #define BIKEGEN_WHIPPLE_SENSITIVITY_H

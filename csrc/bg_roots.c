@@ -1,11 +1,16 @@
 /*
- * bg_quartic_roots: fast, accurate roots of a real quartic polynomial.
+ * bg_roots.c -- fast, accurate roots of a real quartic polynomial
+ * (bg_quartic_roots), their warm-started refinement along a sweep
+ * (bg_quartic_roots_warm), the real roots of a quadratic
+ * (bg_quadratic_real_roots) and Newton's method for one scalar equation
+ * (bg_newton); declared in bg_roots.h.
  *
- * Plain C99, self-contained (only <math.h>), no allocation, no global mutable
- * state; every symbol is static and prefixed bg_.  Meant to be pasted
- * verbatim into generated C files.
+ * Plain C99 (<math.h>, <float.h>), no allocation, no global mutable state;
+ * the helpers are static and prefixed bg_qr_.  Part of bikegen's C sources
+ * (csrc/); the quartic solver was templates/c/quartic.c, pasted whole into
+ * the generated C, the rest was in the templates.
  *
- *   static int bg_quartic_roots(const double a[5], double re[4], double im[4]);
+ *   int bg_quartic_roots(const double a[5], double re[4], double im[4]);
  *
  *   Roots of a[0] s^4 + a[1] s^3 + a[2] s^2 + a[3] s + a[4].
  *   Returns 0 on success, with re[], im[] sorted by real part ascending, ties
@@ -84,6 +89,22 @@
  *     q = -(p + sign(p) sqrt(p^2 - 4c))/2 and c/q, complex -p/2 +- i w.
  *  8. Roots are scaled back by 2^k (exact) and sorted.
  *
+ * Warm start (bg_quartic_roots_warm), for a polynomial that varies smoothly
+ * with a parameter v along a sweep: the quadratic factorization of the
+ * previous two points, extrapolated linearly in v (the previous one alone
+ * after a cold solve), is refined by at most BG_WARM_NEWTON_STEPS plain Newton
+ * steps on the coefficient-matching equations of step 5 and accepted only when
+ * it reproduces the polynomial to rounding level (the test bg_qr_fact_ok_ of
+ * the full solver); otherwise, and when a[1], a[3] or a[4] is zero, the quartic
+ * is solved from scratch.
+ *
+ * Real quadratic roots (bg_quadratic_real_roots): the cancellation-free form
+ * q = -(b + sign(b) sqrt(b^2 - 4ac))/2, roots q/a and c/q (Press et al.,
+ * "Numerical Recipes", 3rd ed., 2007, eq. 5.6.4-5.6.5).
+ *
+ * Scalar Newton (bg_newton): plain Newton steps with a machine-precision stop
+ * (formerly the pitch solve of the nonlinear Whipple template).
+ *
  * References
  *  - P. Strobach, "The fast quartic solver", J. Comput. Appl. Math. 234
  *    (2010) 3007-3024.
@@ -95,6 +116,9 @@
  *    Math. Softw. 46 (2020), article 20.
  */
 
+#include "bg_roots.h"
+
+#include <float.h>
 #include <math.h>
 
 /* ---------------------------------------------------------------- helpers */
@@ -755,7 +779,7 @@ static inline int bg_qr_normalise_(const double a[5], double c[5])
 
 /* ------------------------------------------------------------ entry point */
 
-static int bg_quartic_roots(const double a[5], double re[4], double im[4])
+int bg_quartic_roots(const double a[5], double re[4], double im[4])
 {
     double c[5];
     double A, B, C, D;
@@ -828,4 +852,167 @@ static int bg_quartic_roots(const double a[5], double re[4], double im[4])
 #undef BG_QR_SWAP_
     }
     return 0;
+}
+
+/* ------------------------------------------------------------ warm start */
+
+/* Sort 4 roots by real part, then imaginary part. */
+static void bg_qr_sort4_(double re[4], double im[4])
+{
+    int i, j;
+    for (i = 1; i < 4; ++i) {
+        double r = re[i], m = im[i];
+        for (j = i; j > 0 && (re[j - 1] > r || (re[j - 1] == r && im[j - 1] > m)); --j) {
+            re[j] = re[j - 1];
+            im[j] = im[j - 1];
+        }
+        re[j] = r;
+        im[j] = m;
+    }
+}
+
+/* The monic factorization (s^2 + x0 s + x1)(s^2 + x2 s + x3) of sorted roots: each complex
+   pair is one factor, the remaining real roots are paired in order. */
+static void bg_qr_factors_(const double re[4], const double im[4], double x[4])
+{
+    int used[4] = {0, 0, 0, 0}, i, j, f = 0;
+    for (i = 0; i < 4 && f < 2; ++i) {
+        if (used[i] || im[i] == 0.0) continue;
+        for (j = i + 1; j < 4; ++j) {
+            if (!used[j] && im[j] == -im[i] && re[j] == re[i]) break;
+        }
+        if (j == 4) continue;
+        used[i] = used[j] = 1;
+        x[2 * f] = -2.0 * re[i];
+        x[2 * f + 1] = re[i] * re[i] + im[i] * im[i];
+        ++f;
+    }
+    for (i = 0; i < 4 && f < 2; ++i) {
+        if (used[i]) continue;
+        for (j = i + 1; j < 4 && used[j]; ++j) {
+        }
+        if (j == 4) break;
+        used[i] = used[j] = 1;
+        x[2 * f] = -(re[i] + re[j]);
+        x[2 * f + 1] = re[i] * re[j];
+        ++f;
+    }
+}
+
+/* Newton steps allowed for a warm start before falling back to a full solve. Measured on 1000
+   random bicycles (bench/, sweeps of 0..10 m/s): three steps accept 37 % of the points of a
+   100-speed sweep, four 98 %, six 99 %; more gain nothing. */
+#define BG_WARM_NEWTON_STEPS 6
+
+/* At most BG_WARM_NEWTON_STEPS plain Newton steps on the coefficient-matching equations of the
+   factorization (the Jacobian's closed-form inverse as in bg_qr_newton4_); true once the
+   factorization is exact to rounding level by bg_qr_fact_ok_. */
+static int bg_qr_newton_factors_(double x[4], const double c[4])
+{
+    int it;
+    for (it = 0; it < BG_WARM_NEWTON_STEPS; ++it) {
+        double F[4], d[4], da, db, g, det, inv, Wv, T;
+        if (bg_qr_fact_ok_(x, c)) return 1;
+        F[0] = x[0] + x[2] - c[0];
+        F[1] = x[1] + x[3] + x[0] * x[2] - c[1];
+        F[2] = x[0] * x[3] + x[2] * x[1] - c[2];
+        F[3] = x[1] * x[3] - c[3];
+        da = x[0] - x[2];
+        db = x[1] - x[3];
+        g = x[0] * x[3] - x[2] * x[1];
+        det = db * db + da * g;                       /* resultant of the two factors */
+        if (det == 0.0) return 0;
+        inv = 1.0 / det;
+        Wv = F[0] * g + F[1] * db - F[2] * da;
+        T = -g * F[1] - db * F[2] + da * F[3];
+        d[0] = (F[0] * (x[0] * g + x[1] * db) + T) * inv;
+        d[1] = (x[1] * Wv + F[3] * (x[0] * da - db)) * inv;
+        d[2] = -(F[0] * (x[2] * g + x[3] * db) + T) * inv;
+        d[3] = -(x[3] * Wv - F[3] * (db - x[2] * da)) * inv;
+        x[0] -= d[0];
+        x[1] -= d[1];
+        x[2] -= d[2];
+        x[3] -= d[3];
+    }
+    return bg_qr_fact_ok_(x, c);
+}
+
+int bg_quartic_roots_warm(const double a[5], double v, bg_quartic_warm *w, double re[4],
+                          double im[4])
+{
+    double cm[4], x[4];
+    int k, rc, warm = 0;
+    if (w->have && a[1] != 0.0 && a[3] != 0.0 && a[4] != 0.0) {
+        double inv = 1.0 / a[0];
+        double t = (w->have == 2 && w->v1 != w->v0) ? (v - w->v1) / (w->v1 - w->v0) : 0.0;
+        cm[0] = a[1] * inv;
+        cm[1] = a[2] * inv;
+        cm[2] = a[3] * inv;
+        cm[3] = a[4] * inv;
+        for (k = 0; k < 4; ++k) x[k] = w->fx[k] + t * (w->fx[k] - w->fp[k]);
+        if (bg_qr_newton_factors_(x, cm) && isfinite(x[0] + x[1] + x[2] + x[3])) {
+            bg_qr_quad_(x[0], x[1], &re[0], &im[0], &re[1], &im[1]);
+            bg_qr_quad_(x[2], x[3], &re[2], &im[2], &re[3], &im[3]);
+            bg_qr_sort4_(re, im);
+            for (k = 0; k < 4; ++k) {
+                w->fp[k] = w->fx[k];
+                w->fx[k] = x[k];
+            }
+            w->v0 = w->v1;
+            w->have = 2;
+            warm = 1;
+        }
+    }
+    if (!warm) {
+        rc = bg_quartic_roots(a, re, im);
+        if (rc != 0) return rc;
+        bg_qr_factors_(re, im, w->fx);
+        w->have = 1;
+    }
+    w->v1 = v;
+    return 0;
+}
+
+/* ------------------------------------------------------- real quadratic */
+
+int bg_quadratic_real_roots(double a, double b, double c, double x[2])
+{
+    int nx = 0;
+    if (a == 0.0) {
+        if (b != 0.0) x[nx++] = -c / b;
+    } else {
+        double disc = b * b - 4.0 * a * c;
+        if (disc >= 0.0) {
+            double qq = -0.5 * (b + copysign(sqrt(disc), b));
+            if (qq != 0.0) {
+                x[nx++] = qq / a;
+                x[nx++] = c / qq;
+            } else {
+                x[nx++] = 0.0;
+            }
+        }
+    }
+    if (nx == 2 && x[1] < x[0]) {
+        double t = x[0];
+        x[0] = x[1];
+        x[1] = t;
+    }
+    return nx;
+}
+
+/* --------------------------------------------------------- scalar Newton */
+
+int bg_newton(bg_scalar_fn f, void *ctx, double *x, int max_iter)
+{
+    int it;
+    for (it = 0; it < max_iter; ++it) {
+        double fd[2], step;
+        f(ctx, *x, fd);
+        if (!isfinite(fd[0]) || !isfinite(fd[1])) return BG_STATUS_DOMAIN;
+        if (fd[1] == 0.0) return BG_STATUS_SINGULAR;
+        step = fd[0] / fd[1];
+        *x -= step;
+        if (fabs(step) <= 8.0 * DBL_EPSILON * (1.0 + fabs(*x))) return BG_STATUS_OK;
+    }
+    return BG_STATUS_CONVERGENCE;
 }

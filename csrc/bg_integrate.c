@@ -1,0 +1,251 @@
+/*
+ * bg_integrate.c -- Dormand-Prince 5(4) with adaptive step control, and classical RK4 with
+ * fixed steps, for autonomous systems y' = f(y) with output at given times (see
+ * bg_integrate.h).  Tableau: Dormand & Prince (1980); error norm, step-size control and
+ * starting step: Hairer, Norsett & Wanner, "Solving Ordinary Differential Equations I",
+ * 2nd ed., Springer 1993, II.4 (p. 167-169) and Table II.5.2.  Moved unchanged from the
+ * template of the nonlinear Whipple kernels: the operations and their order are that code's,
+ * so trajectories are bit for bit the same.  Part of bikegen's C sources (csrc/), plain C99.
+ */
+#include "bg_integrate.h"
+
+#include <float.h>
+#include <math.h>
+#include <stddef.h>
+
+#include "bg_checks.h"
+
+/* Dormand & Prince (1980) 5(4) tableau (Hairer, Norsett & Wanner 1993, Table II.5.2); the
+   nodes c_i are not needed (f does not depend on t). */
+static const double bg_dp_a[7][6] = {
+    { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 },
+    { 0.2, 0.0, 0.0, 0.0, 0.0, 0.0 },
+    { 3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0 },
+    { 44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0 },
+    { 19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0 },
+    { 9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0 },
+    { 35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0 },
+};
+/* b - b_hat (fifth minus fourth order weights) */
+static const double bg_dp_e[7] = {
+    71.0 / 57600.0, 0.0, -71.0 / 16695.0, 71.0 / 1920.0, -17253.0 / 339200.0, 22.0 / 525.0,
+    -1.0 / 40.0 };
+
+/* f at y into k, counting successful evaluations. */
+static int bg_ode_eval(bg_ode_rhs f, void *ctx, const double *y, double *k,
+                       int64_t *evaluations)
+{
+    int rc = f(ctx, y, k);
+    if (rc == BG_STATUS_OK) ++*evaluations;
+    return rc;
+}
+
+/* RMS norm of the error e, scaled by atol + rtol max(|y0|, |y1|). */
+static double bg_ode_norm(int n, const double *e, const double *y0, const double *y1,
+                          double rtol, double atol)
+{
+    double s = 0.0;
+    int j;
+    for (j = 0; j < n; ++j) {
+        double big = fabs(y0[j]) > fabs(y1[j]) ? fabs(y0[j]) : fabs(y1[j]);
+        double x = e[j] / (atol + rtol * big);
+        s += x * x;
+    }
+    return sqrt(s / n);
+}
+
+/* Checks shared by both methods, in this order: SIZE, NULL, NONFINITE, ARGUMENT. */
+static int bg_ode_check(int n, bg_ode_rhs f, bg_ode_output output, const double *y0,
+                        int64_t nt, const double *t, double max_step, int64_t max_steps)
+{
+    int64_t i;
+    if (nt < 1 || n < 1 || n > BG_ODE_MAX_N) return BG_STATUS_SIZE;
+    if (f == NULL || output == NULL || y0 == NULL || t == NULL) return BG_STATUS_NULL;
+    if (!bg_finite(y0, n) || !bg_finite(t, nt)) return BG_STATUS_NONFINITE;
+    for (i = 1; i < nt; ++i) {
+        if (!(t[i] > t[i - 1])) return BG_STATUS_ARGUMENT;
+    }
+    if (!(max_step > 0.0) || max_steps < 1) return BG_STATUS_ARGUMENT;
+    return BG_STATUS_OK;
+}
+
+static void bg_ode_write_stats(bg_ode_stats *stats, int64_t accepted, int64_t rejected,
+                               int64_t evaluations, int64_t rows)
+{
+    if (stats != NULL) {
+        stats->accepted = accepted;
+        stats->rejected = rejected;
+        stats->evaluations = evaluations;
+        stats->rows = rows;
+    }
+}
+
+int bg_rk4(int n, bg_ode_rhs f, bg_ode_output output, void *ctx, const double *y0,
+           int64_t nt, const double *t, double max_step, int64_t max_steps,
+           bg_ode_stats *stats)
+{
+    double y[BG_ODE_MAX_N], k[4][BG_ODE_MAX_N], ys[BG_ODE_MAX_N];
+    int64_t accepted = 0, evaluations = 0, rows = 0, attempts = 0, i;
+    int rc, j;
+    double h;
+    bg_ode_write_stats(stats, 0, 0, 0, 0);
+    rc = bg_ode_check(n, f, output, y0, nt, t, max_step, max_steps);
+    if (rc != BG_STATUS_OK) return rc;
+    if (!isfinite(max_step)) return BG_STATUS_ARGUMENT;
+    for (j = 0; j < n; ++j) y[j] = y0[j];
+    rc = output(ctx, 0, y);
+    if (rc != BG_STATUS_OK) goto done;
+    rows = 1;
+    for (i = 1; i < nt; ++i) {
+        double span = t[i] - t[i - 1];
+        double count = ceil(span / max_step - 1e-9);
+        int64_t nsub, sub;
+        if (!(count <= (double) (max_steps - attempts))) { rc = BG_STATUS_MAX_STEPS; goto done; }
+        nsub = count < 1.0 ? 1 : (int64_t) count;
+        h = span / (double) nsub;
+        for (sub = 0; sub < nsub; ++sub) {
+            if (++attempts > max_steps) { rc = BG_STATUS_MAX_STEPS; goto done; }
+            rc = bg_ode_eval(f, ctx, y, k[0], &evaluations);
+            for (j = 0; rc == BG_STATUS_OK && j < n; ++j) ys[j] = y[j] + 0.5 * h * k[0][j];
+            if (rc == BG_STATUS_OK) rc = bg_ode_eval(f, ctx, ys, k[1], &evaluations);
+            for (j = 0; rc == BG_STATUS_OK && j < n; ++j) ys[j] = y[j] + 0.5 * h * k[1][j];
+            if (rc == BG_STATUS_OK) rc = bg_ode_eval(f, ctx, ys, k[2], &evaluations);
+            for (j = 0; rc == BG_STATUS_OK && j < n; ++j) ys[j] = y[j] + h * k[2][j];
+            if (rc == BG_STATUS_OK) rc = bg_ode_eval(f, ctx, ys, k[3], &evaluations);
+            if (rc != BG_STATUS_OK) goto done;
+            for (j = 0; j < n; ++j) {
+                y[j] += h / 6.0 * (k[0][j] + 2.0 * k[1][j] + 2.0 * k[2][j] + k[3][j]);
+            }
+            ++accepted;
+        }
+        rc = output(ctx, i, y);
+        if (rc != BG_STATUS_OK) goto done;
+        rows = i + 1;
+    }
+done:
+    bg_ode_write_stats(stats, accepted, 0, evaluations, rows);
+    return rc;
+}
+
+int bg_dopri54(int n, bg_ode_rhs f, bg_ode_output output, void *ctx, const double *y0,
+               int64_t nt, const double *t, double rtol, double atol, double max_step,
+               double first_step, int64_t max_steps, bg_ode_stats *stats)
+{
+    double y[BG_ODE_MAX_N], k[7][BG_ODE_MAX_N], ys[BG_ODE_MAX_N], ynew[BG_ODE_MAX_N];
+    double err[BG_ODE_MAX_N];
+    int64_t accepted = 0, rejected = 0, evaluations = 0, rows = 0, attempts = 0, i;
+    int rc, j, s, m;
+    double h = 0.0;
+    bg_ode_write_stats(stats, 0, 0, 0, 0);
+    rc = bg_ode_check(n, f, output, y0, nt, t, max_step, max_steps);
+    if (rc != BG_STATUS_OK) return rc;
+    if (!(rtol > 0.0) || !(atol > 0.0) || !isfinite(rtol) || !isfinite(atol)) {
+        return BG_STATUS_ARGUMENT;
+    }
+    if (!(first_step >= 0.0) || !isfinite(first_step)) return BG_STATUS_ARGUMENT;
+    for (j = 0; j < n; ++j) y[j] = y0[j];
+    rc = output(ctx, 0, y);
+    if (rc != BG_STATUS_OK) goto done;
+    rows = 1;
+    /* first-same-as-last: k[0] holds f(y) at the current time */
+    rc = bg_ode_eval(f, ctx, y, k[0], &evaluations);
+    if (rc != BG_STATUS_OK) goto done;
+    if (nt > 1) {
+        double tspan = t[nt - 1] - t[0];
+        if (first_step > 0.0) {
+            h = first_step;
+        } else {
+            /* starting step (Hairer, Norsett & Wanner 1993, II.4, p. 169) */
+            double d0 = 0.0, d1 = 0.0, d2 = 0.0, h0, h1, f1[BG_ODE_MAX_N], big;
+            for (j = 0; j < n; ++j) {
+                double sc = atol + rtol * fabs(y[j]);
+                d0 += (y[j] / sc) * (y[j] / sc);
+                d1 += (k[0][j] / sc) * (k[0][j] / sc);
+            }
+            d0 = sqrt(d0 / n);
+            d1 = sqrt(d1 / n);
+            h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
+            if (h0 > tspan) h0 = tspan;
+            for (j = 0; j < n; ++j) ys[j] = y[j] + h0 * k[0][j];
+            rc = bg_ode_eval(f, ctx, ys, f1, &evaluations);
+            if (rc != BG_STATUS_OK) goto done;
+            for (j = 0; j < n; ++j) {
+                double sc = atol + rtol * fabs(y[j]);
+                double x = (f1[j] - k[0][j]) / sc;
+                d2 += x * x;
+            }
+            d2 = sqrt(d2 / n) / h0;
+            big = d1 > d2 ? d1 : d2;
+            h1 = (big <= 1e-15) ? (1e-6 > h0 * 1e-3 ? 1e-6 : h0 * 1e-3) : pow(0.01 / big, 0.2);
+            h = 100.0 * h0 < h1 ? 100.0 * h0 : h1;
+        }
+        if (h > max_step) h = max_step;
+    }
+    {
+        double tc = t[0];
+        int last_rejected = 0;
+        for (i = 1; i < nt; ++i) {
+            while (tc < t[i]) {
+                double hs = h, fac, en, tn;
+                int hits = 0;
+                if (++attempts > max_steps) { rc = BG_STATUS_MAX_STEPS; goto done; }
+                if (tc + 1.0001 * hs >= t[i]) {   /* stretch by up to 0.01 % to land on t[i] */
+                    hs = t[i] - tc;
+                    hits = 1;
+                }
+                tn = hits ? t[i] : tc + hs;
+                if (!(hs > 16.0 * DBL_EPSILON * fabs(tc)) || !(hs > 0.0)) {
+                    rc = BG_STATUS_STEP_SIZE;
+                    goto done;
+                }
+                for (s = 1; s < 7; ++s) {
+                    for (j = 0; j < n; ++j) {
+                        double acc = 0.0;
+                        for (m = 0; m < s; ++m) acc += bg_dp_a[s][m] * k[m][j];
+                        ys[j] = y[j] + hs * acc;
+                    }
+                    rc = bg_ode_eval(f, ctx, ys, k[s], &evaluations);
+                    if (rc != BG_STATUS_OK) goto done;
+                }
+                /* the last stage is at the fifth-order solution (a_7j = b_j) */
+                for (j = 0; j < n; ++j) ynew[j] = ys[j];
+                for (j = 0; j < n; ++j) {
+                    double acc = 0.0;
+                    for (m = 0; m < 7; ++m) acc += bg_dp_e[m] * k[m][j];
+                    err[j] = hs * acc;
+                }
+                en = bg_ode_norm(n, err, y, ynew, rtol, atol);
+                if (!isfinite(en)) {
+                    rc = BG_STATUS_DOMAIN;
+                    goto done;
+                }
+                fac = en > 0.0 ? 0.9 * pow(en, -0.2) : 10.0;
+                if (fac > 10.0) fac = 10.0;
+                if (fac < 0.2) fac = 0.2;
+                if (en <= 1.0) {
+                    if (last_rejected && fac > 1.0) fac = 1.0;
+                    for (j = 0; j < n; ++j) {
+                        y[j] = ynew[j];
+                        k[0][j] = k[6][j];
+                    }
+                    tc = tn;
+                    ++accepted;
+                    last_rejected = 0;
+                    /* a step cut short to hit an output time does not shrink the next one */
+                    h = (hits && hs < h) ? (hs * fac > h ? hs * fac : h) : hs * fac;
+                } else {
+                    ++rejected;
+                    last_rejected = 1;
+                    h = hs * fac;
+                }
+                if (h > max_step) h = max_step;
+            }
+            rc = output(ctx, i, y);
+            if (rc != BG_STATUS_OK) goto done;
+            rows = i + 1;
+        }
+    }
+done:
+    bg_ode_write_stats(stats, accepted, rejected, evaluations, rows);
+    return rc;
+}

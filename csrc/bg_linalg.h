@@ -1,0 +1,196 @@
+/*
+ * bg_linalg.h -- small dense linear algebra for the generated kernels: LU factorization
+ * with partial pivoting and its triangular solves (Golub & Van Loan, "Matrix Computations",
+ * 4th ed., 2013, Sections 3.1 and 3.4), and the speeds and accelerations of a system with
+ * velocity constraints A u = 0 by the null-space method: the constraints split into
+ * dependent and independent speeds, u = T_n u_ind with T_n = [I; -A_dep^-1 A_ind], and the
+ * equations of motion projected, (T_n^T M T_n) a = T_n^T (F - M c) (Kane & Levinson,
+ * "Dynamics: Theory and Applications", 1985, Ch. 6, nonholonomic systems).
+ *
+ * Matrices are row-major; dimensions up to BG_LU_MAX.  No allocation, no global state.
+ * Part of bikegen's C sources (csrc/), plain C99.
+ */
+#ifndef BG_LINALG_H
+#define BG_LINALG_H
+
+#include <float.h>
+#include <math.h>
+
+#include "bg_status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The routines are C99 inline definitions, so that a caller's translation unit can inline
+   them with its constant dimensions (the nonlinear kernels call them at every right-hand-side
+   evaluation); bg_linalg.c holds their one external definition each, for calls that are not
+   inlined. */
+
+#define BG_LU_MAX 8
+
+/* In-place LU factorization with partial pivoting of the n x n row-major matrix a
+   (P a = L U, unit lower L below the diagonal, U on and above it; piv[k] is the row swapped
+   with row k at step k). A pivot below n eps max|a_ij| is singular to working precision.
+   Returns BG_STATUS_OK, _SIZE (n outside 1 .. BG_LU_MAX), _DOMAIN (a non-finite entry) or
+   _SINGULAR. */
+inline int bg_lu_factor(int n, double *a, int *piv)
+{
+    int i, j, k;
+    double scale = 0.0;
+    if (n < 1 || n > BG_LU_MAX) return BG_STATUS_SIZE;
+    for (i = 0; i < n * n; ++i) {
+        double m = fabs(a[i]);
+        if (!(m <= DBL_MAX)) return BG_STATUS_DOMAIN;
+        if (m > scale) scale = m;
+    }
+    if (scale == 0.0) return BG_STATUS_SINGULAR;
+    for (k = 0; k < n; ++k) {
+        int r = k;
+        double best = fabs(a[k * n + k]);
+        for (i = k + 1; i < n; ++i) {
+            double m = fabs(a[i * n + k]);
+            if (m > best) {
+                best = m;
+                r = i;
+            }
+        }
+        if (!(best > n * DBL_EPSILON * scale)) return BG_STATUS_SINGULAR;
+        piv[k] = r;
+        if (r != k) {
+            for (j = 0; j < n; ++j) {
+                double t = a[k * n + j];
+                a[k * n + j] = a[r * n + j];
+                a[r * n + j] = t;
+            }
+        }
+        for (i = k + 1; i < n; ++i) {
+            double l = a[i * n + k] / a[k * n + k];
+            a[i * n + k] = l;
+            for (j = k + 1; j < n; ++j) a[i * n + j] -= l * a[k * n + j];
+        }
+    }
+    return BG_STATUS_OK;
+}
+
+/* Solve (P^T L U) x = b in place with the factors of bg_lu_factor. */
+inline void bg_lu_solve(int n, const double *lu, const int *piv, double *b)
+{
+    int i, j;
+    for (i = 0; i < n; ++i) {
+        if (piv[i] != i) {
+            double t = b[i];
+            b[i] = b[piv[i]];
+            b[piv[i]] = t;
+        }
+    }
+    for (i = 1; i < n; ++i) {
+        for (j = 0; j < i; ++j) b[i] -= lu[i * n + j] * b[j];
+    }
+    for (i = n - 1; i >= 0; --i) {
+        for (j = i + 1; j < n; ++j) b[i] -= lu[i * n + j] * b[j];
+        b[i] /= lu[i * n + i];
+    }
+}
+
+/* Constraints A u = 0 (A: m x nu row-major, m < nu <= BG_LU_MAX) with dependent speeds
+   u[dep[0 .. m-1]] and independent speeds u[ind[0 .. nu-m-1]]: factor A_dep (the m x m
+   matrix of the dependent columns) into lu (m x m) and piv (m); status of bg_lu_factor. */
+inline int bg_constraint_factor(int m, int nu, const int *dep, const double *A, double *lu,
+                         int *piv)
+{
+    int r, j;
+    if (m < 1 || m >= nu || nu > BG_LU_MAX) return BG_STATUS_SIZE;
+    for (r = 0; r < m; ++r) {
+        for (j = 0; j < m; ++j) lu[r * m + j] = A[r * nu + dep[j]];
+    }
+    return bg_lu_factor(m, lu, piv);
+}
+
+/* All nu speeds u from the independent ones u_ind: A_dep u_dep = -A_ind u_ind, with the
+   factors of bg_constraint_factor. */
+inline void bg_constraint_speeds(int m, int nu, const int *ind, const int *dep, const double *A,
+                          const double *lu, const int *piv, const double *u_ind, double *u)
+{
+    double b[BG_LU_MAX];
+    int r, j, ni = nu - m;
+    for (r = 0; r < m; ++r) {
+        double s = 0.0;
+        for (j = 0; j < ni; ++j) s += A[r * nu + ind[j]] * u_ind[j];
+        b[r] = -s;
+    }
+    bg_lu_solve(m, lu, piv, b);
+    for (j = 0; j < ni; ++j) u[ind[j]] = u_ind[j];
+    for (r = 0; r < m; ++r) u[dep[r]] = b[r];
+}
+
+/* The accelerations udot (nu) of M udot = F + (constraint forces) subject to
+   A udot + Adu = 0 (Adu = (dA/dt) u, m): udot = T_n a + c, c = [0; -A_dep^-1 Adu] and
+   (T_n^T M T_n) a = T_n^T (F - M c), M nu x nu row-major; the factors of A_dep from
+   bg_constraint_factor.  Status of bg_lu_factor on T_n^T M T_n. */
+inline int bg_constraint_accelerations(int m, int nu, const int *ind, const int *dep,
+                                const double *A, const double *lu, const int *piv,
+                                const double *M, const double *F, const double *Adu,
+                                double *udot)
+{
+    double X[BG_LU_MAX * BG_LU_MAX], c[BG_LU_MAX], Tn[BG_LU_MAX * BG_LU_MAX];
+    double MT[BG_LU_MAX * BG_LU_MAX], R[BG_LU_MAX * BG_LU_MAX], r[BG_LU_MAX];
+    double cf[BG_LU_MAX], g[BG_LU_MAX];
+    int pivr[BG_LU_MAX], rc, i, j, k, ni = nu - m;
+    if (m < 1 || m >= nu || nu > BG_LU_MAX) return BG_STATUS_SIZE;
+    /* X = A_dep^-1 A_ind (m x ni), c = -A_dep^-1 (dA/dt) u */
+    for (j = 0; j < ni; ++j) {
+        double col[BG_LU_MAX];
+        for (i = 0; i < m; ++i) col[i] = A[i * nu + ind[j]];
+        bg_lu_solve(m, lu, piv, col);
+        for (i = 0; i < m; ++i) X[i * ni + j] = col[i];
+    }
+    for (i = 0; i < m; ++i) c[i] = -Adu[i];
+    bg_lu_solve(m, lu, piv, c);
+    /* T_n (nu x ni) and c (nu) in the order of u */
+    for (i = 0; i < nu * ni; ++i) Tn[i] = 0.0;
+    for (j = 0; j < ni; ++j) {
+        Tn[ind[j] * ni + j] = 1.0;
+        cf[ind[j]] = 0.0;
+    }
+    for (i = 0; i < m; ++i) {
+        for (j = 0; j < ni; ++j) Tn[dep[i] * ni + j] = -X[i * ni + j];
+        cf[dep[i]] = c[i];
+    }
+    /* MT = M T_n, g = F - M c, R = T_n^T M T_n, r = T_n^T g */
+    for (i = 0; i < nu; ++i) {
+        double s = F[i];
+        for (k = 0; k < nu; ++k) s -= M[i * nu + k] * cf[k];
+        g[i] = s;
+        for (j = 0; j < ni; ++j) {
+            double t = 0.0;
+            for (k = 0; k < nu; ++k) t += M[i * nu + k] * Tn[k * ni + j];
+            MT[i * ni + j] = t;
+        }
+    }
+    for (i = 0; i < ni; ++i) {
+        double s = 0.0;
+        for (k = 0; k < nu; ++k) s += Tn[k * ni + i] * g[k];
+        r[i] = s;
+        for (j = 0; j < ni; ++j) {
+            double t = 0.0;
+            for (k = 0; k < nu; ++k) t += Tn[k * ni + i] * MT[k * ni + j];
+            R[i * ni + j] = t;
+        }
+    }
+    rc = bg_lu_factor(ni, R, pivr);
+    if (rc != BG_STATUS_OK) return rc;
+    bg_lu_solve(ni, R, pivr, r);
+    for (i = 0; i < nu; ++i) {
+        double s = cf[i];
+        for (j = 0; j < ni; ++j) s += Tn[i * ni + j] * r[j];
+        udot[i] = s;
+    }
+    return BG_STATUS_OK;
+}
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* BG_LINALG_H */
