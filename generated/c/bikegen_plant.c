@@ -429,17 +429,18 @@ int bg_plant_f(int64_t n, const double *x, const double *u, int64_t np, const do
                double *xdot)
 {
     int64_t i;
-    int rc = bg_plant_check(n, x, u, np, p);
+    int rc;
+    rc = bg_plant_check(n, x, u, np, p);
     if (rc != BG_PLANT_OK || n == 0) return rc;
     if (xdot == NULL) return BG_PLANT_ERR_NULL;
     for (i = 0; i < n; ++i) {
-        double xi[BG_PLANT_N_STATE], out[BG_PLANT_N_STATE];
+        double x_i[4], u_i[2], xdot_i[4];
         int k;
-        for (k = 0; k < BG_PLANT_N_STATE; ++k) xi[k] = x[i * BG_PLANT_N_STATE + k];
-        bg_plant_f_kernel(xi, u + i * BG_PLANT_N_INPUT,
-                          bg_row(p, np, i, BG_PLANT_N_PARAMETERS), out);
-        if (!bg_finite(out, BG_PLANT_N_STATE)) return BG_PLANT_ERR_DOMAIN;
-        for (k = 0; k < BG_PLANT_N_STATE; ++k) xdot[i * BG_PLANT_N_STATE + k] = out[k];
+        for (k = 0; k < 4; ++k) x_i[k] = x[4 * i + k];
+        for (k = 0; k < 2; ++k) u_i[k] = u[2 * i + k];
+        bg_plant_f_kernel(x_i, u_i, bg_row(p, np, i, 10), xdot_i);
+        if (!bg_finite(xdot_i, 4)) return BG_PLANT_ERR_DOMAIN;
+        for (k = 0; k < 4; ++k) xdot[4 * i + k] = xdot_i[k];
     }
     return BG_PLANT_OK;
 }
@@ -448,18 +449,19 @@ int bg_plant_jacobians(int64_t n, const double *x, const double *u, int64_t np, 
                        double *A, double *B)
 {
     int64_t i;
-    int rc = bg_plant_check(n, x, u, np, p);
+    int rc;
+    rc = bg_plant_check(n, x, u, np, p);
     if (rc != BG_PLANT_OK || n == 0) return rc;
     if (A == NULL || B == NULL) return BG_PLANT_ERR_NULL;
     for (i = 0; i < n; ++i) {
-        double xi[BG_PLANT_N_STATE], a[16], b[8];
+        double x_i[4], u_i[2], A_i[16], B_i[8];
         int k;
-        for (k = 0; k < BG_PLANT_N_STATE; ++k) xi[k] = x[i * BG_PLANT_N_STATE + k];
-        bg_plant_jacobians_kernel(xi, u + i * BG_PLANT_N_INPUT,
-                                  bg_row(p, np, i, BG_PLANT_N_PARAMETERS), a, b);
-        if (!bg_finite(a, 16) || !bg_finite(b, 8)) return BG_PLANT_ERR_DOMAIN;
-        for (k = 0; k < 16; ++k) A[i * 16 + k] = a[k];
-        for (k = 0; k < 8; ++k) B[i * 8 + k] = b[k];
+        for (k = 0; k < 4; ++k) x_i[k] = x[4 * i + k];
+        for (k = 0; k < 2; ++k) u_i[k] = u[2 * i + k];
+        bg_plant_jacobians_kernel(x_i, u_i, bg_row(p, np, i, 10), A_i, B_i);
+        if (!bg_finite(A_i, 16) || !bg_finite(B_i, 8)) return BG_PLANT_ERR_DOMAIN;
+        for (k = 0; k < 16; ++k) A[16 * i + k] = A_i[k];
+        for (k = 0; k < 8; ++k) B[8 * i + k] = B_i[k];
     }
     return BG_PLANT_OK;
 }
@@ -468,20 +470,21 @@ int bg_plant_rk4_step(int64_t n, const double *x, const double *u, int64_t np, c
                       double dt, double *xnext)
 {
     int64_t i;
-    int rc = bg_plant_check(n, x, u, np, p);
+    int rc;
+    rc = bg_plant_check(n, x, u, np, p);
     if (rc != BG_PLANT_OK) return rc;
     if (!isfinite(dt)) return BG_PLANT_ERR_NONFINITE;
     if (!(dt > 0.0)) return BG_PLANT_ERR_DOMAIN;
     if (n == 0) return BG_PLANT_OK;
     if (xnext == NULL) return BG_PLANT_ERR_NULL;
     for (i = 0; i < n; ++i) {
-        double xi[BG_PLANT_N_STATE], out[BG_PLANT_N_STATE];
+        double x_i[4], u_i[2], xnext_i[4];
         int k;
-        for (k = 0; k < BG_PLANT_N_STATE; ++k) xi[k] = x[i * BG_PLANT_N_STATE + k];
-        bg_plant_rk4_kernel(xi, u + i * BG_PLANT_N_INPUT,
-                            bg_row(p, np, i, BG_PLANT_N_PARAMETERS), &dt, out);
-        if (!bg_finite(out, BG_PLANT_N_STATE)) return BG_PLANT_ERR_DOMAIN;
-        for (k = 0; k < BG_PLANT_N_STATE; ++k) xnext[i * BG_PLANT_N_STATE + k] = out[k];
+        for (k = 0; k < 4; ++k) x_i[k] = x[4 * i + k];
+        for (k = 0; k < 2; ++k) u_i[k] = u[2 * i + k];
+        bg_plant_rk4_kernel(x_i, u_i, bg_row(p, np, i, 10), &dt, xnext_i);
+        if (!bg_finite(xnext_i, 4)) return BG_PLANT_ERR_DOMAIN;
+        for (k = 0; k < 4; ++k) xnext[4 * i + k] = xnext_i[k];
     }
     return BG_PLANT_OK;
 }

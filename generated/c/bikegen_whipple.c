@@ -14,6 +14,7 @@ BG_STATUS_SAME(BG_ERR_SIZE, BG_STATUS_SIZE);
 BG_STATUS_SAME(BG_ERR_NONFINITE, BG_STATUS_NONFINITE);
 BG_STATUS_SAME(BG_ERR_DOMAIN, BG_STATUS_DOMAIN);
 BG_STATUS_SAME(BG_ERR_INDEX, BG_STATUS_INDEX);
+
 /* ---- kernels printed from CasADi SX by derive/printer.py ---------------------------------- */
 
 /* M, C1, K0, K2 (row-major 2 x 2 each) of one design, derive.linearize (531 instructions) */
@@ -1154,9 +1155,9 @@ int bg_whipple_canonical(int64_t n, const double *p, double *out)
     if (n < 0) return BG_ERR_SIZE;
     if (n == 0) return BG_OK;
     if (p == NULL || out == NULL) return BG_ERR_NULL;
-    if (!bg_finite(p, n * BG_WHIPPLE_N_PARAMETERS)) return BG_ERR_NONFINITE;
+    if (!bg_finite(p, n * 26)) return BG_ERR_NONFINITE;
     for (i = 0; i < n; ++i) {
-        bg_whipple_canonical_kernel(p + i * BG_WHIPPLE_N_PARAMETERS, out + i * BG_WHIPPLE_N_CANONICAL);
+        bg_whipple_canonical_kernel(p + 26 * i, out + 16 * i);
     }
     return BG_OK;
 }

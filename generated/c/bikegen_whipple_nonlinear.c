@@ -21,6 +21,7 @@ BG_STATUS_SAME(BG_WNL_ERR_CONVERGENCE, BG_STATUS_CONVERGENCE);
 BG_STATUS_SAME(BG_WNL_ERR_ARGUMENT, BG_STATUS_ARGUMENT);
 BG_STATUS_SAME(BG_WNL_ERR_MAX_STEPS, BG_STATUS_MAX_STEPS);
 BG_STATUS_SAME(BG_WNL_ERR_STEP_SIZE, BG_STATUS_STEP_SIZE);
+
 /* ---- kernels printed from CasADi SX by derive/printer.py ---------------------------------- */
 
 /* A(q): 5 x 8 velocity-constraint matrix, row-major (rear contact A.x, A.y; front contact A.x, A.y, A.z) (320 instructions) */
@@ -5018,29 +5019,34 @@ int bg_wnl_constraint(int64_t n, const double *q, int64_t np, const double *p, d
     int rc;
     if (n < 0) return BG_WNL_ERR_SIZE;
     if (n == 0) return BG_WNL_OK;
-    if ((rc = bg_check_broadcast(n, np, BG_WNL_N_PARAMETERS, p, 0)) != BG_WNL_OK) return rc;
+    rc = bg_check_broadcast(n, np, 26, p, 0);
+    if (rc != BG_WNL_OK) return rc;
     if (q == NULL || A == NULL) return BG_WNL_ERR_NULL;
     if (!bg_finite(q, n * 8)) return BG_WNL_ERR_NONFINITE;
     for (i = 0; i < n; ++i) {
-        bg_wnl_constraint_kernel(q + 8 * i, bg_row(p, np, i, BG_WNL_N_PARAMETERS), A + 40 * i);
+        bg_wnl_constraint_kernel(q + 8 * i, bg_row(p, np, i, 26), A + 40 * i);
     }
-    return bg_finite(A, n * 40) ? BG_WNL_OK : BG_WNL_ERR_DOMAIN;
+    if (!bg_finite(A, n * 40)) return BG_WNL_ERR_DOMAIN;
+    return BG_WNL_OK;
 }
 
-int bg_wnl_eom(int64_t n, const double *q, const double *u, int64_t np, const double *p,
-               int64_t nt, const double *torques, double *M, double *F, double *Adu)
+int bg_wnl_eom(int64_t n, const double *q, const double *u, int64_t np, const double *p, int64_t nt,
+               const double *torques, double *M, double *F, double *Adu)
 {
     int64_t i;
     int rc;
     if (n < 0) return BG_WNL_ERR_SIZE;
     if (n == 0) return BG_WNL_OK;
-    if ((rc = bg_check_broadcast(n, np, BG_WNL_N_PARAMETERS, p, 0)) != BG_WNL_OK) return rc;
-    if ((rc = bg_check_broadcast(n, nt, 3, torques, 1)) != BG_WNL_OK) return rc;
+    rc = bg_check_broadcast(n, np, 26, p, 0);
+    if (rc != BG_WNL_OK) return rc;
+    rc = bg_check_broadcast(n, nt, 3, torques, 1);
+    if (rc != BG_WNL_OK) return rc;
     if (q == NULL || u == NULL || M == NULL || F == NULL || Adu == NULL) return BG_WNL_ERR_NULL;
     if (!bg_finite(q, n * 8) || !bg_finite(u, n * 8)) return BG_WNL_ERR_NONFINITE;
     for (i = 0; i < n; ++i) {
-        bg_wnl_eom_kernel(q + 8 * i, u + 8 * i, bg_row(p, np, i, BG_WNL_N_PARAMETERS),
-                          bg_row_or(torques, nt, i, 3, bg_wnl_zero_torques), M + 64 * i, F + 8 * i, Adu + 5 * i);
+        bg_wnl_eom_kernel(q + 8 * i, u + 8 * i, bg_row(p, np, i, 26),
+                          bg_row_or(torques, nt, i, 3, bg_wnl_zero_torques), M + 64 * i, F + 8 * i,
+                          Adu + 5 * i);
     }
     if (!bg_finite(M, n * 64) || !bg_finite(F, n * 8) || !bg_finite(Adu, n * 5)) {
         return BG_WNL_ERR_DOMAIN;
@@ -5054,13 +5060,15 @@ int bg_wnl_holonomic(int64_t n, const double *q, int64_t np, const double *p, do
     int rc;
     if (n < 0) return BG_WNL_ERR_SIZE;
     if (n == 0) return BG_WNL_OK;
-    if ((rc = bg_check_broadcast(n, np, BG_WNL_N_PARAMETERS, p, 0)) != BG_WNL_OK) return rc;
+    rc = bg_check_broadcast(n, np, 26, p, 0);
+    if (rc != BG_WNL_OK) return rc;
     if (q == NULL || out == NULL) return BG_WNL_ERR_NULL;
     if (!bg_finite(q, n * 8)) return BG_WNL_ERR_NONFINITE;
     for (i = 0; i < n; ++i) {
-        bg_wnl_holonomic_kernel(q + 8 * i, bg_row(p, np, i, BG_WNL_N_PARAMETERS), out + 2 * i);
+        bg_wnl_holonomic_kernel(q + 8 * i, bg_row(p, np, i, 26), out + 2 * i);
     }
-    return bg_finite(out, n * 2) ? BG_WNL_OK : BG_WNL_ERR_DOMAIN;
+    if (!bg_finite(out, n * 2)) return BG_WNL_ERR_DOMAIN;
+    return BG_WNL_OK;
 }
 
 int bg_wnl_energy(int64_t n, const double *q, const double *u, int64_t np, const double *p,
@@ -5070,14 +5078,15 @@ int bg_wnl_energy(int64_t n, const double *q, const double *u, int64_t np, const
     int rc;
     if (n < 0) return BG_WNL_ERR_SIZE;
     if (n == 0) return BG_WNL_OK;
-    if ((rc = bg_check_broadcast(n, np, BG_WNL_N_PARAMETERS, p, 0)) != BG_WNL_OK) return rc;
+    rc = bg_check_broadcast(n, np, 26, p, 0);
+    if (rc != BG_WNL_OK) return rc;
     if (q == NULL || u == NULL || out == NULL) return BG_WNL_ERR_NULL;
     if (!bg_finite(q, n * 8) || !bg_finite(u, n * 8)) return BG_WNL_ERR_NONFINITE;
     for (i = 0; i < n; ++i) {
-        bg_wnl_energy_kernel(q + 8 * i, u + 8 * i, bg_row(p, np, i, BG_WNL_N_PARAMETERS),
-                             out + 2 * i);
+        bg_wnl_energy_kernel(q + 8 * i, u + 8 * i, bg_row(p, np, i, 26), out + 2 * i);
     }
-    return bg_finite(out, n * 2) ? BG_WNL_OK : BG_WNL_ERR_DOMAIN;
+    if (!bg_finite(out, n * 2)) return BG_WNL_ERR_DOMAIN;
+    return BG_WNL_OK;
 }
 
 int bg_wnl_pitch(int64_t n, const double *roll, const double *steer, int64_t np, const double *p,

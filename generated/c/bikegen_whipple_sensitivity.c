@@ -7321,9 +7321,9 @@ int bg_whipple_sensitivity_jacobian(int64_t n, const double *p, double *jac)
     if (n < 0) return BG_ERR_SIZE;
     if (n == 0) return BG_OK;
     if (p == NULL || jac == NULL) return BG_ERR_NULL;
-    if (!bg_finite(p, n * BG_NP)) return BG_ERR_NONFINITE;
+    if (!bg_finite(p, n * 26)) return BG_ERR_NONFINITE;
     for (i = 0; i < n; ++i) {
-        bg_whipple_sensitivity_coefficient_jacobian_kernel(p + i * BG_NP, jac + i * BG_NC * BG_NP);
+        bg_whipple_sensitivity_coefficient_jacobian_kernel(p + 26 * i, jac + 286 * i);
     }
     return BG_OK;
 }
