@@ -5,10 +5,6 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.bikegen-installed
 CC     ?= cc
 CSTRICT := -std=c99 -Wall -Wextra -Werror -pedantic
-GEN_C  := generated/c/bikegen_whipple.c generated/c/bikegen_whipple.h
-# the hand-written numerics the generated C calls, compiled into every C program
-CSRC   := $(wildcard csrc/*.c) $(wildcard csrc/*.h)
-CSRC_C := $(wildcard csrc/*.c)
 BUILD  := build/c
 
 .PHONY: all derive derive-check test test-c test-py demo bench clean lib sanitize
@@ -49,18 +45,6 @@ $(DERIVE_STAMP): $(EXPR_STAMP) $(RENDER_INPUTS)
 derive-check: $(STAMP)
 	$(PY) -m derive.codegen --check --no-cache
 
-$(BUILD)/test_whipple: tests/c/test_whipple.c $(GEN_C) $(CSRC)
-	mkdir -p $(BUILD)
-	$(CC) $(CSTRICT) -O2 -Igenerated/c -Icsrc -Itests/c -o $@ tests/c/test_whipple.c generated/c/bikegen_whipple.c $(CSRC_C) -lm
-
-$(BUILD)/weave_speed: examples/c/weave_speed.c $(GEN_C) $(CSRC)
-	mkdir -p $(BUILD)
-	$(CC) $(CSTRICT) -O2 -Igenerated/c -Icsrc -o $@ examples/c/weave_speed.c generated/c/bikegen_whipple.c $(CSRC_C) -lm
-
-test-c: $(STAMP) $(BUILD)/test_whipple $(BUILD)/weave_speed
-	$(PY) tests/c/reference_input.py | $(BUILD)/test_whipple
-	$(BUILD)/weave_speed
-
 test-py: lib
 	$(PY) -m pytest -q
 
@@ -77,63 +61,50 @@ $(BENCH_STAMP): $(STAMP)
 bench: lib $(BENCH_STAMP)
 	$(PY) bench/run.py
 
-# the C tests under AddressSanitizer + UndefinedBehaviorSanitizer, and under valgrind memcheck
-SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g
-$(BUILD)/test_whipple_san: tests/c/test_whipple.c $(GEN_C) $(CSRC)
-	mkdir -p $(BUILD)
-	$(CC) $(CSTRICT) -O1 $(SAN) -Igenerated/c -Icsrc -Itests/c -o $@ tests/c/test_whipple.c generated/c/bikegen_whipple.c $(CSRC_C) -lm
-
-$(BUILD)/test_whipple_nonlinear_san: tests/c/test_whipple_nonlinear.c generated/c/bikegen_whipple_nonlinear.c $(CSRC)
-	mkdir -p $(BUILD)
-	$(CC) $(CSTRICT) -O1 $(SAN) -Igenerated/c -Icsrc -o $@ tests/c/test_whipple_nonlinear.c generated/c/bikegen_whipple_nonlinear.c $(CSRC_C) -lm
-
-$(BUILD)/test_plant_san: tests/c/test_plant.c generated/c/bikegen_plant.c $(CSRC)
-	mkdir -p $(BUILD)
-	$(CC) $(CSTRICT) -O1 $(SAN) -Igenerated/c -Icsrc -o $@ tests/c/test_plant.c generated/c/bikegen_plant.c $(CSRC_C) -lm
-
-sanitize: $(STAMP) $(BUILD)/test_whipple_san $(BUILD)/test_whipple $(BUILD)/test_whipple_nonlinear_san $(BUILD)/test_whipple_nonlinear $(BUILD)/test_plant_san $(BUILD)/test_plant
-	$(PY) tests/c/reference_input.py | $(BUILD)/test_whipple_san
-	$(PY) tests/c/reference_input.py | valgrind -q --error-exitcode=3 --leak-check=full $(BUILD)/test_whipple
-	$(PY) tests/c/reference_input.py | $(BUILD)/test_whipple_nonlinear_san
-	$(PY) tests/c/reference_input.py | valgrind -q --error-exitcode=3 --leak-check=full $(BUILD)/test_whipple_nonlinear
-	$(BUILD)/test_plant_san
-	valgrind -q --error-exitcode=3 --leak-check=full $(BUILD)/test_plant
-
 clean:
 	rm -rf build out .pytest_cache
 
-# nonlinear Whipple kernels: C test program, run by `make test-c`
-.PHONY: test-c-nonlinear
-test-c: test-c-nonlinear
-$(BUILD)/test_whipple_nonlinear: tests/c/test_whipple_nonlinear.c generated/c/bikegen_whipple_nonlinear.c generated/c/bikegen_whipple_nonlinear.h $(CSRC)
-	mkdir -p $(BUILD)
-	$(CC) $(CSTRICT) -O2 -Igenerated/c -Icsrc -o $@ tests/c/test_whipple_nonlinear.c generated/c/bikegen_whipple_nonlinear.c $(CSRC_C) -lm
-test-c-nonlinear: $(STAMP) $(BUILD)/test_whipple_nonlinear
-	$(PY) tests/c/reference_input.py | $(BUILD)/test_whipple_nonlinear
+# ---- C programs: every program in tests/c/ and examples/c/, linked with the generated kernels
+# and csrc/ (an archive of their objects, so each program takes the files it uses). Each program
+# is built twice from this one list: o2 (-O2; run by test-c, and under valgrind memcheck by
+# sanitize) and san (AddressSanitizer + UBSan, -O1; run by sanitize). The programs in
+# C_REFERENCE read the benchmark reference written by tests/c/reference_input.py on stdin.
+C_PROGRAMS  := $(sort $(basename $(notdir $(wildcard tests/c/*.c examples/c/*.c))))
+C_REFERENCE := test_whipple test_whipple_nonlinear test_whipple_sensitivity
+C_LIB_SRC   := $(wildcard generated/c/*.c csrc/*.c)
+C_HEADERS   := $(wildcard generated/c/*.h csrc/*.h tests/c/*.h)
+C_INCLUDE   := -Igenerated/c -Icsrc -Itests/c
+C_BUILDS    := o2 san
+FLAGS_o2    := -O2
+FLAGS_san   := -O1 -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g
+VALGRIND    := valgrind -q --error-exitcode=3 --leak-check=full
+vpath %.c generated/c csrc tests/c examples/c
 
-# controller plant (Chidzonga & Eitelberg): C test program, run by `make test-c`
-.PHONY: test-c-plant
-test-c: test-c-plant
-$(BUILD)/test_plant: tests/c/test_plant.c generated/c/bikegen_plant.c generated/c/bikegen_plant.h $(CSRC)
-	mkdir -p $(BUILD)
-	$(CC) $(CSTRICT) -O2 -Igenerated/c -Icsrc -o $@ tests/c/test_plant.c generated/c/bikegen_plant.c $(CSRC_C) -lm
-test-c-plant: $(STAMP) $(BUILD)/test_plant
-	$(BUILD)/test_plant
+# the rules of one build $(1): objects, the archive of the kernels and csrc/, programs
+define c_build
+$(BUILD)/$(1)/%.o: %.c $(C_HEADERS)
+	@mkdir -p $$(@D)
+	$(CC) $(CSTRICT) $(FLAGS_$(1)) $(C_INCLUDE) -c -o $$@ $$<
+$(BUILD)/$(1)/libbikegen.a: $(patsubst %.c,$(BUILD)/$(1)/%.o,$(notdir $(C_LIB_SRC)))
+	rm -f $$@
+	$(AR) rcs $$@ $$^
+$(BUILD)/$(1)/bin/%: $(BUILD)/$(1)/%.o $(BUILD)/$(1)/libbikegen.a
+	@mkdir -p $$(@D)
+	$(CC) $(CSTRICT) $(FLAGS_$(1)) -o $$@ $$^ -lm
+endef
+$(foreach b,$(C_BUILDS),$(eval $(call c_build,$(b))))
+# (kept: make would delete these intermediate files of the chains above)
+.SECONDARY: $(foreach b,$(C_BUILDS),$(C_PROGRAMS:%=$(BUILD)/$(b)/%.o) $(C_PROGRAMS:%=$(BUILD)/$(b)/bin/%))
 
-# sensitivity kernels: C test program (finite differences of the plain kernels), in test-c and sanitize
-SENS_C := generated/c/bikegen_whipple_sensitivity.c generated/c/bikegen_whipple.c
-.PHONY: test-c-sensitivity
-test-c: test-c-sensitivity
-$(BUILD)/test_whipple_sensitivity: tests/c/test_whipple_sensitivity.c $(SENS_C) generated/c/bikegen_whipple_sensitivity.h $(CSRC)
-	mkdir -p $(BUILD)
-	$(CC) $(CSTRICT) -O2 -Igenerated/c -Icsrc -o $@ tests/c/test_whipple_sensitivity.c $(SENS_C) $(CSRC_C) -lm
-$(BUILD)/test_whipple_sensitivity_san: tests/c/test_whipple_sensitivity.c $(SENS_C) $(CSRC)
-	mkdir -p $(BUILD)
-	$(CC) $(CSTRICT) -O1 $(SAN) -Igenerated/c -Icsrc -o $@ tests/c/test_whipple_sensitivity.c $(SENS_C) $(CSRC_C) -lm
-test-c-sensitivity: $(STAMP) $(BUILD)/test_whipple_sensitivity
-	$(PY) tests/c/reference_input.py | $(BUILD)/test_whipple_sensitivity
-sanitize: sanitize-sensitivity
-.PHONY: sanitize-sensitivity
-sanitize-sensitivity: $(STAMP) $(BUILD)/test_whipple_sensitivity_san $(BUILD)/test_whipple_sensitivity
-	$(PY) tests/c/reference_input.py | $(BUILD)/test_whipple_sensitivity_san
-	$(PY) tests/c/reference_input.py | valgrind -q --error-exitcode=3 --leak-check=full $(BUILD)/test_whipple_sensitivity
+# `$(call reference,program)`: the pipe that feeds a program its input, if it reads any
+reference = $(if $(filter $(1),$(C_REFERENCE)),$(PY) tests/c/reference_input.py |)
+
+run-%: $(STAMP) $(BUILD)/o2/bin/%
+	$(call reference,$*) $(BUILD)/o2/bin/$*
+sanitize-%: $(STAMP) $(BUILD)/san/bin/%
+	$(call reference,$*) $(BUILD)/san/bin/$*
+valgrind-%: $(STAMP) $(BUILD)/o2/bin/%
+	$(call reference,$*) $(VALGRIND) $(BUILD)/o2/bin/$*
+
+test-c: $(C_PROGRAMS:%=run-%)
+sanitize: $(C_PROGRAMS:%=sanitize-%) $(C_PROGRAMS:%=valgrind-%)

@@ -1,14 +1,17 @@
-"""Feeds the C test program (tests/c/test_whipple.c) the benchmark reference on stdin.
+"""Feeds the C test programs (tests/c/test_whipple*.c) the benchmark reference on stdin.
 
 Format, whitespace separated: 26 parameters (kernel order), 16 canonical entries
 (M, C1, K0, K2 row-major), weave speed, capsize speed, then the number of Table 2 rows and,
 per row, v and four eigenvalues (re im) sorted by real part then imaginary part.
-Source: tests/data/meijaard2007_benchmark.json (Meijaard et al. 2007).
+Source: tests/data/meijaard2007_benchmark.json (Meijaard et al. 2007). A program may stop
+reading early (test_whipple_sensitivity.c needs only the parameters): that is not an error.
 """
 
 import json
 import math
+import os
 import pathlib
+import sys
 
 HERE = pathlib.Path(__file__).resolve().parent
 NAMES = ("w c lam g rR mR IRxx IRyy xB zB mB IBxx IByy IBzz IBxz xH zH mH IHxx IHyy IHzz "
@@ -33,7 +36,10 @@ def main():
             eig = [(re, -im), (re, im), (float(row["capsize"]), 0.0), (float(row["castering"]), 0.0)]
         eig.sort()
         out.append(f"{row['v']} " + " ".join(f"{a!r} {b!r}" for a, b in eig))
-    print("\n".join(out))
+    try:
+        print("\n".join(out), flush=True)
+    except BrokenPipeError:         # the reader has what it needs and has exited
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
 
 
 if __name__ == "__main__":
