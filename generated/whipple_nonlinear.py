@@ -20,7 +20,7 @@ functions are printed, each to C99 and to numpy:
   :meth:`WhippleModel.potential_energy` (J).
 
 T = (T4 roll, T6 rear wheel, T7 steer) in N m. The constrained solve (dependent speeds, then the
-accelerations) is numeric, in the templates: LU with partial pivoting in C, numpy.linalg.solve in
+accelerations) is numeric: LU with partial pivoting in C (csrc/bg_linalg), numpy.linalg.solve in
 numpy (bikegen/nonlinear.py). The model module declares (``MODEL.analyses["nonlinear"]``) the
 names of q, u and the torques, which speeds are independent and the number of velocity
 constraints; the spec carries them to the runtime.

@@ -1,4 +1,4 @@
-"""The quartic root solver inside the C kernels (templates/c/quartic.c) against mpmath at 40
+"""The quartic root solver inside the C kernels (csrc/bg_roots.c) against mpmath at 40
 digits, through bg_whipple_eigenvalues with crafted coefficients (a0, b1 = a1, c0 = a2,
 d1 = a3, e0 = a4 at v = 1).
 

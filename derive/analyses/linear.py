@@ -148,6 +148,7 @@ def derive(module):
     prefix = f"bg_{base}"
     bench = next(iter(model.nominal.values()))
     common = dict(
+        errors=[list(e) for e in ERRORS],
         n_parameters=len(model.names), n_canonical=4 * n * n,
         n_coefficients=len(charpoly.COEFFICIENTS),
         coefficient_names=" ".join(charpoly.COEFFICIENTS),

@@ -16,7 +16,7 @@ functions are printed, each to C99 and to numpy:
   :meth:`WhippleModel.potential_energy` (J).
 
 T = (T4 roll, T6 rear wheel, T7 steer) in N m. The constrained solve (dependent speeds, then the
-accelerations) is numeric, in the templates: LU with partial pivoting in C, numpy.linalg.solve in
+accelerations) is numeric: LU with partial pivoting in C (csrc/bg_linalg), numpy.linalg.solve in
 numpy (bikegen/nonlinear.py). The model module declares (``MODEL.analyses["nonlinear"]``) the
 names of q, u and the torques, which speeds are independent and the number of velocity
 constraints; the spec carries them to the runtime.
@@ -133,6 +133,7 @@ def derive(module):
     sizes = {fn.name(): fn.n_instructions() for fn in fns}
     base = model.output_name("nonlinear")
     common = dict(
+        errors=[list(e) for e in ERRORS],
         n_parameters=len(model.names),
         independent=list(decl["independent"]), dependent=list(decl["dependent"]),
         sizes=sizes, parameter_lines=parameter_lines(model),

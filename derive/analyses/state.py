@@ -78,6 +78,7 @@ def derive(module):
     nominal = next(iter(model.nominal.values()))
     choices = model.notes.get("choices", {})
     common = dict(
+        errors=[list(e) for e in ERRORS],
         n_parameters=len(model.names), names=model.names,
         descriptions={p.name: (p.meaning, p.unit) for p in model.parameters},
         parameter_lines=parameter_lines(model),

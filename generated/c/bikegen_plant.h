@@ -31,6 +31,12 @@
  * parameter sets, np = 1 (one set for all points) or np = n (one per point). Every function
  * returns BG_PLANT_OK (0) or an error code (the values of BG_ERR_* in bikegen_whipple.h); on
  * error the outputs are unspecified. Reentrant and thread-safe. Outputs may alias x.
+ *
+ * Build: compile generated/c/bikegen_plant.c with csrc/bg_checks.c (the numerical routines it
+ * calls; compiling every file of csrc/ also works), include paths generated/c and csrc:
+ *   cc -std=c99 -O2 -Igenerated/c -Icsrc my_program.c generated/c/bikegen_plant.c \
+ *      csrc/bg_checks.c -lm
+ * (bikegen's own build adds -ffp-contract=off: no fused multiply-adds, as in numpy.)
  */
 #ifndef BIKEGEN_PLANT_H
 #define BIKEGEN_PLANT_H
@@ -43,10 +49,9 @@ extern "C" {
 
 #define BG_PLANT_OK 0
 #define BG_PLANT_ERR_NULL 1       /* a required pointer is NULL */
-#define BG_PLANT_ERR_SIZE 2       /* a count is negative, or np is neither 1 nor n */
-#define BG_PLANT_ERR_NONFINITE 3  /* an input (x, u, p, dt) is NaN or infinite */
-#define BG_PLANT_ERR_DOMAIN 4     /* a parameter, |phi| >= pi/2 or dt <= 0 outside the domain,
-                                     or a non-finite result */
+#define BG_PLANT_ERR_SIZE 2       /* a count is negative, or the number of parameter sets is neither 1 nor n */
+#define BG_PLANT_ERR_NONFINITE 3  /* an input is NaN or infinite */
+#define BG_PLANT_ERR_DOMAIN 4     /* input outside the model's domain (a parameter, |phi| >= pi/2, dt <= 0) or a non-finite result */
 
 #define BG_PLANT_N_STATE 4
 #define BG_PLANT_N_INPUT 2
