@@ -46,8 +46,9 @@ $(DERIVE_STAMP): $(EXPR_STAMP) $(RENDER_INPUTS)
 derive-check: $(STAMP)
 	$(PY) -m derive.codegen --check --no-cache
 
+# the suite on every CPU; the tests that share a derivation run on one worker (xdist groups)
 test-py: lib
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -n auto --dist loadgroup
 
 test: test-c test-py
 

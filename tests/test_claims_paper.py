@@ -26,6 +26,10 @@ REQUIRED = ([f"paper:({i})" for i in range(1, 28) if i != 9] + ["paper:(9a)", "p
                "paper:stability-condition", "paper:k", "paper:crossover", "paper:dipole",
                "paper:fig8-small", "paper:fig8-large", "paper:sec5-stable"])
 
+#: One worker computes the paper's claims once for every test that needs them
+#: (pytest-xdist --dist loadgroup).
+pytestmark = pytest.mark.xdist_group("paper")
+
 
 @pytest.fixture(scope="module")
 def ledger():

@@ -66,6 +66,10 @@ REQUIRED = (
        "thesis:3.1.2-sign-changes", "thesis:3.2-never-stable", "thesis:3.2-delta-wheels",
        "thesis:3.2-epsilon-positive"])
 
+#: One worker derives the Whipple model and the claims once for every test that needs them
+#: (pytest-xdist --dist loadgroup).
+pytestmark = pytest.mark.xdist_group("derivation")
+
 
 @pytest.fixture(scope="module")
 def ledger(linearized):

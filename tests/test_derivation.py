@@ -10,7 +10,7 @@ from derive import charpoly, identities
 from derive.models import whipple as parameters
 from derive.references import meijaard2007
 
-pytestmark = pytest.mark.derive
+pytestmark = [pytest.mark.derive, pytest.mark.xdist_group("derivation")]
 
 ENTRIES = [(name, i, j) for name in ("M", "C1", "K0", "K2") for i in range(2) for j in range(2)]
 
