@@ -292,7 +292,7 @@ class NonlinearModel:
                               "(input outside the model's domain)")
         return u, udot
 
-    # -- public API (see generated/whipple_nonlinear.py) ------------------------------------
+    # -- public API (bound by the facades, e.g. bikegen.whipple_nonlinear) ---------------
     def _setup(self, p, backend, **arrays):
         """Validate p and the named (array, width) inputs; return backend, parameter rows,
         rows of each array and the broadcast shape."""

@@ -140,3 +140,24 @@ def test_derive_imports_nothing_of_the_runtime():
     assert ROOT / "numerics" / "loops.py" in reached
     for path in sorted((ROOT / "numerics").glob("*.py")):
         assert _imports(path) <= {"math", "numpy", "control"}, path
+
+
+def test_a_model_without_a_facade_is_usable_from_its_spec():
+    """bikegen.model(name) binds the runtime to any generated model: the same results as the
+    facade (bit for bit), and clear errors for unknown models and analyses."""
+    import numpy as np
+    import bikegen
+    from bikegen import plant, whipple
+    assert bikegen.models() == {"plant": ("state",),
+                                "whipple": ("linear", "nonlinear", "sensitivity")}
+    m = bikegen.model("whipple")
+    p = m.nominal("benchmark")
+    assert p == whipple.benchmark_parameters()
+    assert np.array_equal(m.eigenvalues(p, [3.0, 5.0]), whipple.eigenvalues(p, [3.0, 5.0]))
+    s = bikegen.model("plant")
+    x, u = np.array([0.1, 0.0, 0.2, 1.0]), np.array([0.5, 0.2])
+    assert np.array_equal(s.f(x, u, s.nominal()), plant.f(x, u, plant.nominal_parameters()))
+    with pytest.raises(KeyError, match="unknown model 'tandem'"):
+        bikegen.model("tandem")
+    with pytest.raises(KeyError, match="no runtime for analysis 'sensitivity'"):
+        bikegen.model("whipple", "sensitivity")

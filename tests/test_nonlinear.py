@@ -1,4 +1,4 @@
-"""The nonlinear Whipple kernels (generated/whipple_nonlinear.py, bikegen/nonlinear.py): checked
+"""The nonlinear Whipple kernels (bikegen.whipple_nonlinear, bikegen/nonlinear.py): checked
 against the linear model (eigenvalues, static turn relation), against physics that the kernels
 do not encode directly (energy conservation, work of constant torques, circular steady turns),
 against an independent geometric construction of the front contact (rotation matrices in

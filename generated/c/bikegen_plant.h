@@ -12,7 +12,7 @@
  *   phi'    = (c1 v_m1 - phi) / tau1,     v_r' = (c2 v_m2 - v_r) / tau2.
  * State x = (theta [rad, > 0 leans right], theta' [rad/s], phi [rad, > 0 steers left],
  * v_r [m/s, signed rear-contact speed]); input u = (v_m1, v_m2) [V]. Derived in
- * derive/plant.py with sympy.physics.mechanics.
+ * derive/models/plant.py with sympy.physics.mechanics.
  *
  * Parameters: arrays of 10 doubles per set, in this order (SI units):
  *    0 M     total mass of bicycle and rider [kg]

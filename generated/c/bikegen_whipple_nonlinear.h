@@ -3,7 +3,7 @@
  * bikegen -- nonlinear Whipple bicycle kernels (standalone C99, no allocation, no global state,
  * reentrant and thread-safe).
  *
- * Model: derive/whipple.py (Kane's method; Meijaard et al. 2007, Sec. 2) in the coordinates of
+ * Model: derive/models/whipple.py (Kane's method; Meijaard et al. 2007, Sec. 2) in the coordinates of
  * Moore (2012), Sec. 2.3: q1, q2 rear contact position (m, inertial N.x, N.y), q3 yaw, q4 roll,
  * q5 pitch, q6 rear wheel angle, q7 steer, q8 front wheel angle (rad); speeds u_i = dq_i/dt.
  * Independent speeds u4 (roll rate), u6 (rear wheel rate), u7 (steer rate); dependent u1, u2,

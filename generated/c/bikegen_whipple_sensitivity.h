@@ -7,7 +7,7 @@
  * bg_whipple_boundaries and bg_whipple_eigenvalues, passed in, so a program that uses these
  * functions compiles both bikegen_whipple.c and this file.
  *
- * Method: CasADi AD (derive/target_whipple_sensitivity.py) gives the Jacobian of the
+ * Method: CasADi AD (derive/analyses/sensitivity.py) gives the Jacobian of the
  * 11 per-design coefficients (a0 b1 c0 c2 d1 d3 e0 e2 r0 r2 r4)
  * with respect to the 26 parameters; implicit differentiation turns it into
  *   boundary speeds: dv/dp = -(dF/dp) / (dF/dv) at F(v, p) = 0, with
