@@ -408,6 +408,27 @@ static inline int bg_qr_fact_ok_(const double x[4], const double c[4])
         && fabs(p13 - c[3]) <= tol * fabs(p13);
 }
 
+/* One Newton step d on the coefficient-matching equations of the factorization x with
+   residuals F (the Jacobian's closed-form inverse); 0 when the resultant of the two factors
+   vanishes (no step). */
+static inline int bg_qr_step_(const double x[4], const double F[4], double d[4])
+{
+    double da = x[0] - x[2], db = x[1] - x[3];
+    double g = x[0] * x[3] - x[2] * x[1];
+    double det = db * db + da * g;                    /* resultant */
+    double Wv, T, inv;
+    if (det == 0.0)
+        return 0;
+    inv = 1.0 / det;
+    Wv = F[0] * g + F[1] * db - F[2] * da;
+    T = -g * F[1] - db * F[2] + da * F[3];
+    d[0] = (F[0] * (x[0] * g + x[1] * db) + T) * inv;
+    d[1] = (x[1] * Wv + F[3] * (x[0] * da - db)) * inv;
+    d[2] = -(F[0] * (x[2] * g + x[3] * db) + T) * inv;
+    d[3] = -(x[3] * Wv - F[3] * (db - x[2] * da)) * inv;
+    return 1;
+}
+
 /* Newton refinement of the factorisation x (see bg_qr_res4_). */
 static inline void bg_qr_newton4_(double x[4], const double c[4])
 {
@@ -416,19 +437,8 @@ static inline void bg_qr_newton4_(double x[4], const double c[4])
     bg_qr_weights_(x, c, w);
     e = bg_qr_res4_(x, c, w, F);
     for (it = 0; it < 8 && e > 2e-15; ++it) {
-        double da = x[0] - x[2], db = x[1] - x[3];
-        double g = x[0] * x[3] - x[2] * x[1];
-        double det = db * db + da * g;                /* resultant */
-        double Wv, T, inv;
-        if (det == 0.0)
+        if (!bg_qr_step_(x, F, d))
             break;
-        inv = 1.0 / det;
-        Wv = F[0] * g + F[1] * db - F[2] * da;
-        T = -g * F[1] - db * F[2] + da * F[3];
-        d[0] = (F[0] * (x[0] * g + x[1] * db) + T) * inv;
-        d[1] = (x[1] * Wv + F[3] * (x[0] * da - db)) * inv;
-        d[2] = -(F[0] * (x[2] * g + x[3] * db) + T) * inv;
-        d[3] = -(x[3] * Wv - F[3] * (db - x[2] * da)) * inv;
         xn[0] = x[0] - d[0]; xn[1] = x[1] - d[1];
         xn[2] = x[2] - d[2]; xn[3] = x[3] - d[3];
         en = bg_qr_res4_(xn, c, w, Fn);
@@ -905,30 +915,19 @@ static void bg_qr_factors_(const double re[4], const double im[4], double x[4])
 #define BG_WARM_NEWTON_STEPS 6
 
 /* At most BG_WARM_NEWTON_STEPS plain Newton steps on the coefficient-matching equations of the
-   factorization (the Jacobian's closed-form inverse as in bg_qr_newton4_); true once the
+   factorization (bg_qr_step_, as in bg_qr_newton4_); true once the
    factorization is exact to rounding level by bg_qr_fact_ok_. */
 static int bg_qr_newton_factors_(double x[4], const double c[4])
 {
     int it;
     for (it = 0; it < BG_WARM_NEWTON_STEPS; ++it) {
-        double F[4], d[4], da, db, g, det, inv, Wv, T;
+        double F[4], d[4];
         if (bg_qr_fact_ok_(x, c)) return 1;
         F[0] = x[0] + x[2] - c[0];
         F[1] = x[1] + x[3] + x[0] * x[2] - c[1];
         F[2] = x[0] * x[3] + x[2] * x[1] - c[2];
         F[3] = x[1] * x[3] - c[3];
-        da = x[0] - x[2];
-        db = x[1] - x[3];
-        g = x[0] * x[3] - x[2] * x[1];
-        det = db * db + da * g;                       /* resultant of the two factors */
-        if (det == 0.0) return 0;
-        inv = 1.0 / det;
-        Wv = F[0] * g + F[1] * db - F[2] * da;
-        T = -g * F[1] - db * F[2] + da * F[3];
-        d[0] = (F[0] * (x[0] * g + x[1] * db) + T) * inv;
-        d[1] = (x[1] * Wv + F[3] * (x[0] * da - db)) * inv;
-        d[2] = -(F[0] * (x[2] * g + x[3] * db) + T) * inv;
-        d[3] = -(x[3] * Wv - F[3] * (db - x[2] * da)) * inv;
+        if (!bg_qr_step_(x, F, d)) return 0;
         x[0] -= d[0];
         x[1] -= d[1];
         x[2] -= d[2];
