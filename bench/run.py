@@ -185,7 +185,7 @@ def sweep(table, n_designs, n_speeds, quick):
     t_scan = table.add(group3, "eigenvalue scan, 1000 speeds (C kernels)", "per design",
                        timeit(scan, repeat=3), n_designs)
     table.add(group3, "whipple.boundaries (closed form)", "per design",
-              timeit(lambda: whipple.boundaries(P), repeat=5), n_designs, ref=t_scan)
+              timeit(lambda: whipple.boundaries(P), repeat=15, number=20), n_designs, ref=t_scan)
     table.note("time units: per point / per design; ratios: reference time / this time")
 
 
