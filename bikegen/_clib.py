@@ -95,7 +95,7 @@ class Kernels:
         self.errors = dict(errors)
         self.input_codes = None if input_codes is None else frozenset(input_codes)
         self.failure = failure
-        self.probe = probe or next(iter(self.signatures))
+        self.probe = probe or next(iter(self.signatures), None)
         self._fns, self._lib = {}, None
         self.names = {}
 
@@ -117,14 +117,17 @@ class Kernels:
         return self.names[name]
 
     def function(self, name):
-        """The entry point ``name`` (None when the C kernels are not available)."""
+        """The entry point ``name`` (None when the C kernels are not available, or the spec
+        declares no such entry point: a model whose analysis has numpy kernels only)."""
         lib = load()
         if lib is not self._lib:            # first use, or the library was (re)loaded
             self._fns, self._lib = {}, lib
         try:
             return self._fns[name]
         except KeyError:
-            fn = self._fns[name] = function(f"{self.prefix}_{name}", self.signatures[name])
+            types = self.signatures.get(name)
+            fn = self._fns[name] = (None if types is None else
+                                    function(f"{self.prefix}_{name}", types))
             return fn
 
     def available(self):

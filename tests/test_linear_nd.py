@@ -102,3 +102,87 @@ def test_generic_runtime_path_reproduces_the_closed_form_kernels():
     eig = whipple.eigenvalues(p, v)
     near = eig[np.argmin(np.abs(eig.real))]          # the pair on the imaginary axis
     assert abs(near.real) < 1e-9 and abs(abs(near.imag) - omega) < 1e-9 * omega
+
+
+def _toy_model():
+    """A 3-DOF linear model declared like a model module of derive/models (matrices linear in
+    three parameters), for the runtime's generic path end to end."""
+    from derive import modelspec as ms
+    a, b, c, g = syms = sp.symbols("a b c g", real=True)
+    lin = {"M": sp.Matrix([[2 + a, b, 0], [b, 3, c], [0, c, 1 + a]]),
+           "C1": sp.Matrix([[0, 1 + a, b], [-b, 0, 2], [c, 1, 0]]),
+           "K0": sp.Matrix([[-1 - a, 0, b], [c, -2, 0], [0, b, 1]]),
+           "K2": sp.Matrix([[0, a, 0], [0, 1 + c, b], [0, 0, 2]])}
+    model = ms.Model(
+        name="toy3", title="A three-degree-of-freedom test model", reference="tests",
+        parameters=tuple(ms.Parameter(n, n, "-") for n in ("a", "b", "c", "g")),
+        rules=(ms.positive("a", "g"),),
+        nominal={"n": {"a": sp.Rational(3, 10), "b": sp.Rational(1, 10),
+                       "c": sp.Rational(1, 5), "g": sp.Rational(981, 100)}},
+        analyses={"linear": {"coordinates": ["roll", "steer", "lean"],
+                             "inputs": ["T4", "T7", "T9"], "units": {},
+                             "boundary_names": {"oscillatory": "weave",
+                                                "divergence": "capsize"}}})
+    return types.SimpleNamespace(SYMBOLS=syms, MODEL=model, linearized=lambda: lin,
+                                 __name__="derive.models.toy3"), lin
+
+
+def test_a_three_dof_model_runs_through_the_generic_runtime(tmp_path, monkeypatch):
+    """A 3-DOF model goes derive -> generated -> bikegen with no model-specific code: the
+    linear analysis renders its numpy kernels (no C kernels for n != 2) and its spec, and
+    bikegen.linear.LinearModel bound to them gives eigenvalues equal to those of its own state
+    matrix (1e-9 relative), Lienard-Chipart verdicts equal to the eigenvalues' signs away from
+    the boundaries, and boundary speeds where an eigenvalue is on the imaginary axis."""
+    import importlib.util
+    import json
+    import jinja2
+    from bikegen import spec as runtime_spec
+    from derive.codegen import TEMPLATES
+    module, lin = _toy_model()
+    out = analysis.derive(module)
+    assert set(out.files) == {"toy3.py"}
+    template, context = out.files["toy3.py"]
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(TEMPLATES)),
+                             undefined=jinja2.StrictUndefined, keep_trailing_newline=True)
+    (tmp_path / "toy3.py").write_text(env.get_template(template).render(banner="test", **context))
+    spec = json.loads(json.dumps(module.MODEL.spec()))          # as the JSON file holds it
+    spec["analyses"]["linear"].update(json.loads(json.dumps(out.spec)))
+    loader = importlib.util.spec_from_file_location("toy3_kernels", tmp_path / "toy3.py")
+    kernels = importlib.util.module_from_spec(loader)
+    loader.loader.exec_module(kernels)
+    monkeypatch.setattr(runtime_spec, "analysis",
+                        lambda name, which: (spec, spec["analyses"][which], kernels))
+    m = linear.LinearModel("toy3")
+    assert m.backend() == "numpy" and not m.closed_form and m.degree == 6
+    with pytest.raises(ValueError, match="parameter 'a'"):
+        m.parameters(dict(m.nominal(), a=-1.0))
+    speeds = np.linspace(0.0, 20.0, 401)
+    rng = np.random.default_rng(7)
+    found = 0
+    for trial in range(8):
+        p = m.nominal() if trial == 0 else dict(
+            m.nominal(), a=rng.uniform(0.1, 0.6), b=rng.uniform(-0.3, 0.3),
+            c=rng.uniform(-0.3, 0.3))
+        eig = m.eigenvalues(p, speeds)
+        A, _ = m.state_space(p, speeds)
+        want = np.sort_complex(np.linalg.eigvals(A))
+        assert np.allclose(np.sort_complex(eig), want, rtol=1e-9, atol=1e-9)
+        real = eig.real.max(axis=-1)
+        stable = m.is_stable(p, speeds)
+        clear = np.abs(real) > 1e-6
+        assert np.array_equal(stable[clear], (real < 0)[clear])
+        b = m.boundaries(p)
+        for v in b["weave"][np.isfinite(b["weave"])]:
+            e = m.eigenvalues(p, float(v))
+            k = np.argmin(np.abs(e.real))
+            assert abs(e[k].real) < 1e-7 * (1 + np.abs(e).max()) and abs(e[k].imag) > 1e-6
+            found += 1
+        for v in b["capsize"][np.isfinite(b["capsize"])]:
+            assert np.abs(m.eigenvalues(p, float(v))).min() < 1e-6
+            found += 1
+        # the stable intervals contain exactly the scanned stable speeds (away from the ends)
+        inside = np.zeros_like(stable)
+        for lo, hi in b["stable"]:
+            inside |= (speeds > lo) & (speeds < hi)
+        assert np.array_equal(inside[clear], stable[clear])
+    assert found >= 4, found
