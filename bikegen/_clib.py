@@ -140,7 +140,9 @@ class Kernels:
         if backend not in ("c", "numpy"):
             raise ValueError(f"backend must be 'c' or 'numpy', got {backend!r}")
         if backend == "c" and not self.available():
-            why = why_not() or f"the library lacks the {self.prefix} kernels (rebuild it)"
+            why = (why_not() or (f"the library lacks the {self.prefix} kernels (rebuild it)"
+                                 if self.signatures else
+                                 f"{self.prefix}: this analysis has no C kernels"))
             raise RuntimeError(f"the C backend is not available: {why}")
         return backend
 

@@ -40,6 +40,7 @@ class LinearModel:
         self.coordinates = tuple(part["coordinates"])
         self.layout = part["stability"]                 # the n-DOF table (bikegen.stability)
         self.boundary_names = dict(part["boundary_names"])
+        self.gravity = part["gravity"]                  # the parameter that is g
         quartic = bool(part["closed_form"])
         # two degrees of freedom: the closed-form C kernels (quartic roots, warm starts,
         # closed-form boundaries); otherwise, or on request, the generic n-DOF path
@@ -232,8 +233,7 @@ class LinearModel:
         b = _stability.boundaries(coef, self.layout)
         names = self.boundary_names
         result = {names["oscillatory"]: b["oscillatory"].reshape(P.shape + (-1,)),
-                  names["divergence"]: b["divergence"].reshape(P.shape + (-1,)),
-                  f"{names['oscillatory']}_frequency": b["frequency"].reshape(P.shape + (-1,))}
+                  names["divergence"]: b["divergence"].reshape(P.shape + (-1,))}
         if P.shape == ():
             result["stable"] = _stability.stable_intervals(coef[0], self.layout)
         return result
@@ -252,6 +252,9 @@ class LinearModel:
         total = int(np.prod(shape, dtype=np.int64))
         width, dtype = {"charpoly": (5, np.float64), "eigenvalues": (4, np.complex128),
                         "is_stable": (1, np.uint8)}[kind]
+        if total == 0 and out is None:                  # nothing to compute
+            return (np.empty(shape, dtype=bool) if kind == "is_stable"
+                    else np.empty(shape + (width,), dtype=dtype))
         result = out
         if out is None:
             out = np.empty((total, width), dtype=dtype)
@@ -336,13 +339,15 @@ class LinearModel:
         return self._per_point("is_stable", p, v, backend, out)
 
     def boundaries(self, p, backend=None):
-        """Closed-form stability boundaries on v > 0 (m/s).
+        """Closed-form stability boundaries on v > 0 (m/s), named as the spec's
+        ``boundary_names`` (the Whipple: weave, capsize).
 
-        Returns a dict: ``weave`` (..., 2) -- speeds where the oscillatory pair crosses the
-        imaginary axis (roots of r4 x^2 + r2 x + r0 in x = v^2 with a1 a3 > 0), ascending,
-        NaN-padded; ``capsize`` (..., 1) -- the positive root of e0 + e2 v^2, or NaN; and, for
-        a single design, ``stable`` -- the open intervals (low, high) of asymptotic stability
-        (high may be inf).
+        Returns a dict: the oscillatory boundary (Whipple ``weave``, (..., k)) -- speeds where a
+        pair crosses the imaginary axis (two degrees of freedom: roots of r4 x^2 + r2 x + r0 in
+        x = v^2 with a1 a3 > 0; otherwise roots of Delta_{N-1} where the pair is +-i omega),
+        ascending, NaN-padded; the divergence boundary (``capsize``, (..., k)) -- positive
+        roots of a_N (e0 + e2 v^2), or NaN; and, for a single design, ``stable`` -- the open
+        intervals (low, high) of asymptotic stability (high may be inf).
         """
         backend = self.backend(backend)
         P = self.validate(p)
@@ -358,8 +363,9 @@ class LinearModel:
             self.kernels.check(rc, "boundaries")
         else:
             weave, capsize = boundary_speeds(coef, self.index)
-        result = {"weave": weave.reshape(P.shape + (2,)),
-                  "capsize": capsize.reshape(P.shape + (1,))}
+        names = self.boundary_names
+        result = {names["oscillatory"]: weave.reshape(P.shape + (2,)),
+                  names["divergence"]: capsize.reshape(P.shape + (1,))}
         if P.shape == ():
             result["stable"] = stable_intervals(coef[0], self.index)
         return result
@@ -374,7 +380,7 @@ class LinearModel:
         n = self.dof
         can = self.canonical_table(P, backend).reshape(P.shape + (4, n, n))
         M, C1, K0, K2 = (can[..., k, :, :] for k in range(4))
-        g = P["g"][..., None, None]
+        g = P[self.gravity][..., None, None]
         vv = v[..., None, None]
         Minv = inverse2(M) if n == 2 else np.linalg.inv(M)
         K = g * K0 + vv**2 * K2
@@ -389,11 +395,18 @@ class LinearModel:
     def stable_width(self, coef, vmax):
         """Total length of the speed intervals in (0, vmax) where each design (rows of the
         coefficient table ``coef``) is asymptotically stable (see :func:`stable_width`)."""
-        return stable_width(coef, vmax, self.index)
+        if self.closed_form:
+            return stable_width(coef, vmax, self.index)
+        rows = np.atleast_2d(np.asarray(coef, dtype=np.float64))
+        return np.array([sum(max(0.0, min(hi, vmax) - lo)
+                             for lo, hi in _stability.stable_intervals(row, self.layout)
+                             if lo < vmax) for row in rows])
 
     def stable_intervals(self, coef):
         """Open speed intervals of asymptotic stability of one design's coefficient row."""
-        return stable_intervals(coef, self.index)
+        if self.closed_form:
+            return stable_intervals(coef, self.index)
+        return _stability.stable_intervals(coef, self.layout)
 
 
 # -- numpy mirrors of the two-degree-of-freedom C kernels; I: coefficient name -> column ------

@@ -100,8 +100,9 @@ def steady_turn(p, roll, v, steer=None, backend=None):
     steer = float(_nl._array("steer", steer))
 
     def evaluate(delta):
-        q = np.zeros((1, 8))
-        q[0, 3], q[0, 4], q[0, 6] = roll, pt[0, 2], delta
+        q = np.zeros((1, model.nq))
+        q[0, model.roll], q[0, model.steer] = roll, delta
+        q[0, model.pitch_index] = pt[0, model.pitch_start]
         q = model._newton(q, pt, backend)
         unit = model._dependent(q, np.array([[0.0, -1.0, 0.0]]), pt, backend)
         speed = math.hypot(unit[0, 0], unit[0, 1])

@@ -304,7 +304,8 @@ def main(argv=None):
     ap.add_argument("--check", action="store_true")
     ap.add_argument("--only", action="append", metavar="TARGET",
                     help="re-render only this target (e.g. whipple.linear), keeping the "
-                         "other files of --out; for development, may be repeated")
+                         "other files of --out (a model's spec is rewritten only when all of "
+                         "its analyses are given); for development, may be repeated")
     ap.add_argument("--no-cache", action="store_true",
                     help="derive from scratch: neither read nor write build/expressions/")
     ap.add_argument("--expressions", action="store_true",

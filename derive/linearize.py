@@ -18,8 +18,8 @@ check, asserted), and the rear wheel row reduces to I u6' = T6 (speed constant t
 
 import sympy as sp
 
-from .models import whipple as par
 from .models import whipple
+from .models import whipple as par   # the parameter symbols, as par.BY_NAME
 from .identities import canonical, to_algebraic, S, Co
 from .progress import step
 

@@ -88,11 +88,6 @@ class Model:
     def names(self):
         return tuple(p.name for p in self.parameters)
 
-    @property
-    def symbols(self):
-        """The parameters as real SymPy symbols, in kernel order."""
-        return tuple(sp.Symbol(n, real=True) for n in self.names)
-
     def output_name(self, analysis):
         """Base name of an analysis's generated files: the model's name for its first
         analysis, ``<model>_<analysis>`` for the others."""

@@ -148,8 +148,9 @@ def test_a_model_without_a_facade_is_usable_from_its_spec():
     import numpy as np
     import bikegen
     from bikegen import plant, whipple
-    assert bikegen.models() == {"plant": ("state",),
-                                "whipple": ("linear", "nonlinear", "sensitivity")}
+    from derive import models
+    assert bikegen.models() == {name: tuple(models.load(name).MODEL.analyses)
+                                for name in sorted(models.MODELS)}
     m = bikegen.model("whipple")
     p = m.nominal("benchmark")
     assert p == whipple.benchmark_parameters()

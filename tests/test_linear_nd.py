@@ -25,15 +25,16 @@ def test_whipple_shaped_layout_is_the_closed_form_table():
     """2 x 2 with the Whipple's structural zero (K2's first column): the n-DOF columns are
     a0 .. e2 and D3_0, D3_2, D3_4, the latter checked equal to derive.charpoly's r0, r2, r4
     inside stability_layout (exact expansion); with a full K2 (det K2 != 0, an e4 term) the
-    closed-form table does not apply and the analysis says so."""
+    closed-form table does not apply: the layout has e4 and the generic path is taken."""
     lin = {"M": _symbolic(2, "m"), "C1": _symbolic(2, "c"), "K0": _symbolic(2, "k"),
            "K2": _symbolic(2, "q", zero_columns=(0,))}
     spec, columns = analysis.stability_layout(lin)
     assert spec["columns"] == list(charpoly.COEFFICIENTS[:8]) + ["D3_0", "D3_2", "D3_4"]
     assert spec["oscillatory"] == "D3" and spec["divergence"] == "a4"
+    assert analysis.closed_form(spec)
     lin["K2"] = _symbolic(2, "q")
-    with pytest.raises(NotImplementedError, match="det K2 = 0"):
-        analysis.stability_layout(lin)
+    spec, _ = analysis.stability_layout(lin)
+    assert "e4" in spec["columns"] and not analysis.closed_form(spec)
 
 
 def test_three_dof_coefficient_kernel_is_the_characteristic_polynomial():
@@ -47,8 +48,8 @@ def test_three_dof_coefficient_kernel_is_the_characteristic_polynomial():
            "C1": sp.Matrix([[0, 1 + a, b], [-b, 0, 2], [c, 1, 0]]),
            "K0": sp.Matrix([[-1 - a, 0, b], [c, -2, 0], [0, b, 1]]),
            "K2": sp.Matrix([[0, a, 0], [0, 1 + c, b], [0, 0, 2]])}
-    module = types.SimpleNamespace(SYMBOLS=syms,
-                                   MODEL=types.SimpleNamespace(names=("a", "b", "c", "g")))
+    module = types.SimpleNamespace(SYMBOLS=syms, MODEL=types.SimpleNamespace(
+        names=("a", "b", "c", "g"), analyses={"linear": {"gravity": "g"}}))
     canonical, coefficients = analysis.functions(module, lin)
     layout, _ = analysis.stability_layout(lin)
     assert layout["degree"] == 6 and len(layout["columns"]) == coefficients.size1_out(0)
@@ -97,11 +98,13 @@ def test_generic_runtime_path_reproduces_the_closed_form_kernels():
             scale = sum(np.abs(poly[..., k, None]) * np.abs(eig) ** (4 - k) for k in range(5))
             assert (resid <= 1e-12 * scale).all()
     p = whipple.benchmark_parameters()
-    b = generic.boundaries(p)
-    v, omega = b["weave"][0], b["weave_frequency"][0]
-    eig = whipple.eigenvalues(p, v)
+    b, want = generic.boundaries(p), whipple.boundaries(p)
+    assert set(b) == set(want)                       # the same keys on both paths
+    eig = whipple.eigenvalues(p, b["weave"][0])
     near = eig[np.argmin(np.abs(eig.real))]          # the pair on the imaginary axis
-    assert abs(near.real) < 1e-9 and abs(abs(near.imag) - omega) < 1e-9 * omega
+    assert abs(near.real) < 1e-9 and abs(near.imag) > 1.0
+    coef = whipple.coefficients(designs)
+    assert np.array_equal(generic.stable_width(coef, 10.0), whipple.stable_width(coef, 10.0))
 
 
 def _toy_model():
@@ -185,4 +188,8 @@ def test_a_three_dof_model_runs_through_the_generic_runtime(tmp_path, monkeypatc
         for lo, hi in b["stable"]:
             inside |= (speeds > lo) & (speeds < hi)
         assert np.array_equal(inside[clear], stable[clear])
+        width = m.stable_width(m.coefficients(p), 20.0)[0]
+        assert width == pytest.approx(sum(min(hi, 20.0) - lo for lo, hi in b["stable"]
+                                          if lo < 20.0), abs=1e-12)
     assert found >= 4, found
+    assert m.eigenvalues(m.nominal(), np.array([])).shape == (0, 6)

@@ -195,3 +195,12 @@ def test_kernel_dispatch_maps_error_codes_and_backends():
     with pytest.raises(RuntimeError, match="C backend is not available: the library lacks the "
                                            "bg_no_such_module kernels"):
         missing.backend("c")
+
+
+def test_empty_speed_arrays_give_empty_results():
+    """An empty speed array is a batch of no points on both backends, not an error."""
+    p = whipple.benchmark_parameters()
+    for backend in ("c", "numpy"):
+        assert whipple.eigenvalues(p, np.array([]), backend=backend).shape == (0, 4)
+        assert whipple.charpoly(p, np.array([]), backend=backend).shape == (0, 5)
+        assert whipple.is_stable(p, np.array([]), backend=backend).shape == (0,)

@@ -63,9 +63,10 @@ def _matrix_exprs(lin, n):
 
 def functions(module, lin):
     """CasADi functions 'canonical' (p -> 4 n^2) and 'coefficients' (p -> the per-design
-    table): for n = 2 the closed-form table of derive.charpoly (a0 b1 c0 c2 d1 d3 e0 e2 r0 r2
-    r4, which the closed-form C kernels read); otherwise the n-DOF table of
-    :func:`stability_layout` (its ``columns``)."""
+    table): the closed-form table of derive.charpoly (a0 b1 c0 c2 d1 d3 e0 e2 r0 r2 r4, which
+    the closed-form C kernels read) when :func:`closed_form` holds; otherwise the n-DOF table
+    of :func:`stability_layout` (its ``columns``). Gravity is the parameter the declaration
+    names ``gravity`` (default ``g``)."""
     syms = module.SYMBOLS
     n = lin["M"].shape[0]
     canonical = sx.function("canonical", [syms], [_matrix_exprs(lin, n)], ["p"], ["canonical"])
@@ -74,14 +75,15 @@ def functions(module, lin):
     mats = {name: ca.vertcat(*[ca.horzcat(*[tr(lin[name][i, j]) for j in range(n)])
                                for i in range(n)])
             for name in ("M", "C1", "K0", "K2")}
-    g = p[module.MODEL.names.index("g")]
-    if n == 2:
+    g = p[module.MODEL.names.index(module.MODEL.analyses["linear"].get("gravity", "g"))]
+    layout, columns = stability_layout(lin)
+    if closed_form(layout):
         speed = charpoly.speed_coefficients(mats["M"], mats["C1"], mats["K0"], mats["K2"], g=g)
         hurwitz = charpoly.hurwitz_coefficients(*speed)
         coefs = list(speed) + list(hurwitz)
         assert len(coefs) == len(charpoly.COEFFICIENTS)
     else:
-        coefs = _generic_columns(mats, g, stability_layout(lin)[1], n)
+        coefs = _generic_columns(mats, g, columns, n)
     coefficients = ca.Function("coefficients", [p], [ca.densify(ca.vertcat(*coefs))],
                                ["p"], ["coefficients"])
     return [canonical, coefficients]
@@ -106,6 +108,17 @@ def _generic_columns(mats, g, columns, n):
     return out
 
 
+#: The Hurwitz columns of the n-DOF layout that are derive.charpoly's r0, r2, r4.
+_CLOSED_D3 = ("D3_0", "D3_2", "D3_4")
+
+
+def closed_form(layout):
+    """True when a layout is the closed-form 2-DOF table's (the closed-form C kernels apply):
+    two degrees of freedom and det K2 = 0."""
+    return layout["degree"] == 4 and layout["columns"] == (list(charpoly.COEFFICIENTS[:8])
+                                                          + list(_CLOSED_D3))
+
+
 def stability_layout(lin):
     """The generic layout (derive.analyses.stability.table_spec) of the model's per-design
     table: the characteristic polynomial's coefficients c_{i,j} and the Lienard-Chipart
@@ -113,8 +126,10 @@ def stability_layout(lin):
     structural zeros (entries that are exactly 0), so it is a statement about the layout, not a
     symbolic expansion in the parameters. Returns (spec, columns) of table_spec.
 
-    For n = 2 the closed-form table (derive.charpoly: a0 b1 c0 c2 d1 d3 e0 e2 r0 r2 r4) is this
-    layout exactly: D3_0, D3_2, D3_4 = r0, r2, r4 (checked here, symbolically)."""
+    For two degrees of freedom with det K2 = 0 (the Whipple: K2's first column is zero) the
+    closed-form table (derive.charpoly: a0 b1 c0 c2 d1 d3 e0 e2 r0 r2 r4) is this layout
+    exactly, D3_0, D3_2, D3_4 = r0, r2, r4 (checked here, symbolically), and
+    :func:`closed_form` is true."""
     n = lin["M"].shape[0]
     mats = [sp.Matrix(n, n, lambda i, j, name=name: 0 if lin[name][i, j] == 0
                       else sp.Symbol(f"{name}_{i}_{j}"))
@@ -123,12 +138,8 @@ def stability_layout(lin):
     layout = nd.charpoly_layout(*mats, g, v, s)
     conditions = nd.lienard_chipart_conditions(layout, 2 * n)
     spec, columns = nd.table_spec(layout, conditions, 2 * n)
-    if n == 2:
-        closed = dict(zip(charpoly.COEFFICIENTS[8:], ("D3_0", "D3_2", "D3_4")))
-        want = list(charpoly.COEFFICIENTS[:8]) + list(closed.values())
-        if spec["columns"] != want:
-            raise NotImplementedError(f"the closed-form 2-DOF table needs det K2 = 0 and the "
-                                      f"layout {want}, got {spec['columns']}")
+    if closed_form(spec):
+        closed = dict(zip(charpoly.COEFFICIENTS[8:], _CLOSED_D3))
         sym = nd.coefficient_symbols(layout)
         r = charpoly.hurwitz_coefficients(*(sym[k] for k in charpoly.COEFFICIENTS[:8]))
         exprs = dict(columns)
@@ -148,6 +159,7 @@ def derive(module):
     prefix = f"bg_{base}"
     bench = next(iter(model.nominal.values()))
     common = dict(
+        base=base,
         errors=[list(e) for e in ERRORS],
         n_parameters=len(model.names), n_canonical=4 * n * n,
         n_coefficients=len(charpoly.COEFFICIENTS),
@@ -161,25 +173,27 @@ def derive(module):
         warm_run=WARM_RUN,
     )
     layout, _ = stability_layout(lin)
+    closed = closed_form(layout)
     spec = {
         "prefix": prefix,
         "dof": n,
         # two degrees of freedom: closed-form C kernels (quartic roots, closed-form boundaries)
-        "closed_form": n == 2,
+        "closed_form": closed,
         "coordinates": list(decl["coordinates"]),
         "inputs": list(decl["inputs"]),
         "units": dict(decl["units"]),
-        "coefficients": (list(charpoly.COEFFICIENTS) if n == 2 else list(layout["columns"])),
+        "coefficients": list(charpoly.COEFFICIENTS) if closed else list(layout["columns"]),
+        "gravity": decl.get("gravity", "g"),
         "stability": layout,
         "boundary_names": dict(decl["boundary_names"]),
         "warm_run": WARM_RUN,
         "kernels": kernel_layout(fns),
-        "entry_points": ENTRY_POINTS if n == 2 else {},
+        "entry_points": ENTRY_POINTS if closed else {},
         "errors": error_table(ERRORS),
     }
     files = {f"{base}.py": ("python/kernels.py.j2", kernels_context(
         model, "linear", fns, _DOCS, __doc__))}
-    if n == 2:                  # the C kernels are the closed-form 2-DOF ones
+    if closed:                  # the C kernels are the closed-form 2-DOF ones
         files[f"c/bikegen_{base}.h"] = ("c/bikegen_whipple.h.j2", common)
         files[f"c/bikegen_{base}.c"] = ("c/bikegen_whipple.c.j2", dict(
             common, programs=[program(f, "c", _DOCS[f.name()]) for f in fns]))

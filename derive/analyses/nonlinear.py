@@ -111,7 +111,7 @@ def functions(module, kane=None):
     with step("CasADi: (dA/dt) u by AD, dh/dq5, common subexpressions"):
         A_sx = ca.vertcat(*[ca.horzcat(*row) for row in A])
         adu = ca.jtimes(ca.mtimes(A_sx, u), q, u)
-        dh = ca.jacobian(h, q)[4]
+        dh = ca.jacobian(h, q)[decl["coordinates"]["pitch"]]
 
         def fn(name, inputs, outputs, out_names):
             outs = ca.cse([ca.densify(o) for o in outputs])

@@ -36,7 +36,12 @@ def sources(module):
 
 
 def functions(module, lin):
-    """CasADi function 'coefficient_jacobian' (p -> n_coefficients * n_parameters)."""
+    """CasADi function 'coefficient_jacobian' (p -> n_coefficients * n_parameters); the
+    closed-form 2-DOF table only (the implicit differentiation of the runtime is written for
+    it)."""
+    if not linear.closed_form(linear.stability_layout(lin)[0]):
+        raise NotImplementedError(f"{module.MODEL.name}: the sensitivity analysis needs the "
+                                  "closed-form 2-DOF table (two degrees of freedom, det K2 = 0)")
     coefficients = linear.functions(module, lin)[1]
     n = len(module.MODEL.names)
     p = ca.SX.sym("p", n)
@@ -52,6 +57,7 @@ def derive(module):
         fns = functions(module, lin)
     base = model.output_name("sensitivity")
     common = dict(
+        base=base, linear_base=model.output_name("linear"),
         n_parameters=len(model.names),
         n_coefficients=len(charpoly.COEFFICIENTS),
         coefficient_names=" ".join(charpoly.COEFFICIENTS),

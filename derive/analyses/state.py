@@ -69,16 +69,38 @@ def functions(module):
     return [f, jac, rk4]
 
 
+def parameter_checks(model):
+    """The C conditions (on the parameter row ``q``) of the model's validity rules; the state
+    kernels check them for callers that bypass the runtime's validation."""
+    index = {name: k for k, name in enumerate(model.names)}
+    out = []
+    for rule in model.rules:
+        if rule["rule"] in ("positive", "nonnegative"):
+            op = ">" if rule["rule"] == "positive" else ">="
+            out += [f"q[{index[n]}] {op} 0.0" for n in rule["names"]]
+        elif rule["rule"] == "magnitude_below":
+            out.append(f"fabs(q[{index[rule['name']]}]) < {rule['limit']!r}")
+        else:
+            raise NotImplementedError(f"{model.name}: the state analysis's C kernels check "
+                                      f"no {rule['rule']!r} rule")
+    return out
+
+
 def derive(module):
     model = module.MODEL
     decl = model.analyses["state"]
     with step(f"CasADi functions: {model.name} state model"):
         fns = functions(module)
     base = model.output_name("state")
+    bounds = [dict(b, index=list(decl["state"]).index(b["name"]))
+              for b in decl.get("state_bounds", [])]
     nominal = next(iter(model.nominal.values()))
     choices = model.notes.get("choices", {})
     common = dict(
         errors=[list(e) for e in ERRORS],
+        n_state=len(decl["state"]), n_input=len(decl["input"]),
+        parameter_checks=parameter_checks(model),
+        state_checks=[(b["index"], repr(float(b["magnitude_below"]))) for b in bounds],
         n_parameters=len(model.names), names=model.names,
         descriptions={p.name: (p.meaning, p.unit) for p in model.parameters},
         parameter_lines=parameter_lines(model),
@@ -90,7 +112,7 @@ def derive(module):
         "prefix": f"bg_{base}",
         "state": list(decl["state"]), "input": list(decl["input"]),
         "units": dict(decl["units"]),
-        "state_bounds": [dict(b) for b in decl.get("state_bounds", [])],
+        "state_bounds": bounds,
         "kernels": kernel_layout(fns),
         "entry_points": ENTRY_POINTS,
         "errors": error_table(ERRORS),

@@ -96,7 +96,7 @@ MODEL = ms.Model(
         "state": {"state": [s.name for s in STATE], "input": [s.name for s in INPUT],
                   "units": {"state": ["rad", "rad/s", "rad", "m/s"], "input": ["V", "V"]},
                   # the state's domain: |phi| < pi/2 (tan(phi) in the yaw rate)
-                  "state_bounds": [{"index": 2, "name": "phi", "magnitude_below": math.pi / 2,
+                  "state_bounds": [{"name": "phi", "magnitude_below": math.pi / 2,
                                     "text": "steering angle phi = x[..., 2]",
                                     "interval": "(-pi/2, pi/2)"}]},
     },

@@ -147,7 +147,7 @@ MODEL = ms.Model(
     nominal={"benchmark": {s.name: x for s, x in benchmark_values().items()}},
     analyses={
         "linear": {"coordinates": ["roll", "steer"],
-                   "inputs": ["roll torque", "steer torque"],
+                   "inputs": ["roll torque", "steer torque"], "gravity": "g",
                    # the stability boundaries by their names in the literature
                    "boundary_names": {"oscillatory": "weave", "divergence": "capsize"},
                    "units": {"coordinates": "rad", "inputs": "N m", "speed": "m/s"}},

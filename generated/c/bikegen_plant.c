@@ -395,9 +395,13 @@ int bg_plant_check_parameters(int64_t np, const double *p)
     if (!bg_finite(p, np * BG_PLANT_N_PARAMETERS)) return BG_PLANT_ERR_NONFINITE;
     for (i = 0; i < np; ++i) {
         const double *q = p + i * BG_PLANT_N_PARAMETERS;
-        if (!(q[0] > 0.0) || !(q[2] > 0.0) || !(q[3] > 0.0)
-            || !(q[5] > 0.0) || !(q[8] > 0.0)
-            || !(q[9] > 0.0) || !(q[1] >= 0.0)
+        if (!(q[0] > 0.0)
+            || !(q[2] > 0.0)
+            || !(q[3] > 0.0)
+            || !(q[5] > 0.0)
+            || !(q[8] > 0.0)
+            || !(q[9] > 0.0)
+            || !(q[1] >= 0.0)
             || !(q[4] >= 0.0)) {
             return BG_PLANT_ERR_DOMAIN;
         }
