@@ -136,6 +136,9 @@ def derive(module):
         errors=[list(e) for e in ERRORS],
         n_parameters=len(model.names),
         independent=list(decl["independent"]), dependent=list(decl["dependent"]),
+        n_q=len(decl["q"]), n_torques=len(decl["torques"]),
+        n_constraints=decl["n_constraints"], coordinates=dict(decl["coordinates"]),
+        pitch_start=model.names.index(decl["pitch_start"]), pitch_start_name=decl["pitch_start"],
         sizes=sizes, parameter_lines=parameter_lines(model),
     )
     with step(f"print kernels: {base}"):

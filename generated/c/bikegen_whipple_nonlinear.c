@@ -4960,26 +4960,33 @@ static void bg_wnl_energy_kernel(
 
 /* ---- single-point building blocks ---------------------------------------------------------- */
 
+/* Sizes (the header's) and the coordinate the holonomic constraint fixes, from the spec. */
+#define NQ BG_WNL_N_Q
+#define NI BG_WNL_N_IND
+#define NT BG_WNL_N_TORQUES
+#define NC BG_WNL_N_CONSTRAINTS
+#define PITCH 4
+
 /* Columns of A (and entries of u) of the independent speeds u4, u6, u7 and the dependent ones
    u1, u2, u3, u5, u8 (0-based). */
-static const int bg_wnl_ind[3] = { 3, 5, 6 };
-static const int bg_wnl_dep[5] = { 0, 1, 2, 4, 7 };
+static const int bg_wnl_ind[BG_WNL_N_IND] = { 3, 5, 6 };
+static const int bg_wnl_dep[BG_WNL_N_CONSTRAINTS] = { 0, 1, 2, 4, 7 };
 
 /* Speeds u (8) and accelerations udot (8) at one point (see the header for the method;
    csrc/bg_linalg.c). */
 static int bg_wnl_point(const double *q, const double *u_ind, const double *p,
                         const double *torques, double *u, double *udot)
 {
-    double A[40], lu5[25], M[64], F[8], Adu[5];
-    int piv5[5], rc;
+    double A[NC * NQ], lu5[NC * NC], M[NQ * NQ], F[NQ], Adu[NC];
+    int piv5[NC], rc;
     bg_wnl_constraint_kernel(q, p, A);
-    rc = bg_constraint_factor(5, 8, bg_wnl_dep, A, lu5, piv5);
+    rc = bg_constraint_factor(NC, NQ, bg_wnl_dep, A, lu5, piv5);
     if (rc != BG_WNL_OK) return rc;
-    bg_constraint_speeds(5, 8, bg_wnl_ind, bg_wnl_dep, A, lu5, piv5, u_ind, u);
+    bg_constraint_speeds(NC, NQ, bg_wnl_ind, bg_wnl_dep, A, lu5, piv5, u_ind, u);
     bg_wnl_eom_kernel(q, u, p, torques, M, F, Adu);
-    rc = bg_constraint_accelerations(5, 8, bg_wnl_ind, bg_wnl_dep, A, lu5, piv5, M, F, Adu, udot);
+    rc = bg_constraint_accelerations(NC, NQ, bg_wnl_ind, bg_wnl_dep, A, lu5, piv5, M, F, Adu, udot);
     if (rc != BG_WNL_OK) return rc;
-    if (!bg_finite(u, 8) || !bg_finite(udot, 8)) return BG_WNL_ERR_DOMAIN;
+    if (!bg_finite(u, NQ) || !bg_finite(udot, NQ)) return BG_WNL_ERR_DOMAIN;
     return BG_WNL_OK;
 }
 
@@ -4992,7 +4999,7 @@ typedef struct {
 static void bg_wnl_holonomic_pitch(void *ctx, double x, double fd[2])
 {
     bg_wnl_pitch_ctx *c = (bg_wnl_pitch_ctx *) ctx;
-    c->q[4] = x;
+    c->q[PITCH] = x;
     bg_wnl_holonomic_kernel(c->q, c->p, fd);
 }
 
@@ -5000,18 +5007,18 @@ static void bg_wnl_holonomic_pitch(void *ctx, double x, double fd[2])
 static int bg_wnl_newton_pitch(const double *p, double *q)
 {
     bg_wnl_pitch_ctx c;
-    double x = q[4];
+    double x = q[PITCH];
     int rc;
     c.q = q;
     c.p = p;
     rc = bg_newton(bg_wnl_holonomic_pitch, &c, &x, 50);
-    q[4] = x;
+    q[PITCH] = x;
     return rc;
 }
 
 /* ---- batch entry points -------------------------------------------------------------------- */
 
-static const double bg_wnl_zero_torques[3] = { 0.0, 0.0, 0.0 };
+static const double bg_wnl_zero_torques[NT] = { 0.0 };
 
 int bg_wnl_constraint(int64_t n, const double *q, int64_t np, const double *p, double *A)
 {
@@ -5101,13 +5108,13 @@ int bg_wnl_pitch(int64_t n, const double *roll, const double *steer, int64_t np,
     if (!bg_finite(roll, n) || !bg_finite(steer, n)) return BG_WNL_ERR_NONFINITE;
     for (i = 0; i < n; ++i) {
         const double *pi = bg_row(p, np, i, BG_WNL_N_PARAMETERS);
-        double q[8] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+        double q[NQ] = { 0.0 };
         q[3] = roll[i];
-        q[4] = pi[2];   /* lam */
+        q[PITCH] = pi[2];   /* the Newton start: lam */
         q[6] = steer[i];
         rc = bg_wnl_newton_pitch(pi, q);
         if (rc != BG_WNL_OK) return rc;
-        pitch[i] = q[4];
+        pitch[i] = q[PITCH];
     }
     return BG_WNL_OK;
 }
@@ -5121,15 +5128,15 @@ int bg_wnl_dependent_speeds(int64_t n, const double *q, const double *u_ind, int
     if (n == 0) return BG_WNL_OK;
     if ((rc = bg_check_broadcast(n, np, BG_WNL_N_PARAMETERS, p, 0)) != BG_WNL_OK) return rc;
     if (q == NULL || u_ind == NULL || u == NULL) return BG_WNL_ERR_NULL;
-    if (!bg_finite(q, n * 8) || !bg_finite(u_ind, n * 3)) return BG_WNL_ERR_NONFINITE;
+    if (!bg_finite(q, n * NQ) || !bg_finite(u_ind, n * NI)) return BG_WNL_ERR_NONFINITE;
     for (i = 0; i < n; ++i) {
-        double A[40], lu5[25];
-        int piv5[5];
-        bg_wnl_constraint_kernel(q + 8 * i, bg_row(p, np, i, BG_WNL_N_PARAMETERS), A);
-        rc = bg_constraint_factor(5, 8, bg_wnl_dep, A, lu5, piv5);
+        double A[NC * NQ], lu5[NC * NC];
+        int piv5[NC];
+        bg_wnl_constraint_kernel(q + NQ * i, bg_row(p, np, i, BG_WNL_N_PARAMETERS), A);
+        rc = bg_constraint_factor(NC, NQ, bg_wnl_dep, A, lu5, piv5);
         if (rc != BG_WNL_OK) return rc;
-        bg_constraint_speeds(5, 8, bg_wnl_ind, bg_wnl_dep, A, lu5, piv5, u_ind + 3 * i, u + 8 * i);
-        if (!bg_finite(u + 8 * i, 8)) return BG_WNL_ERR_DOMAIN;
+        bg_constraint_speeds(NC, NQ, bg_wnl_ind, bg_wnl_dep, A, lu5, piv5, u_ind + NI * i, u + NQ * i);
+        if (!bg_finite(u + NQ * i, NQ)) return BG_WNL_ERR_DOMAIN;
     }
     return BG_WNL_OK;
 }
@@ -5143,13 +5150,13 @@ int bg_wnl_state_derivatives(int64_t n, const double *q, const double *u_ind, in
     if (n < 0) return BG_WNL_ERR_SIZE;
     if (n == 0) return BG_WNL_OK;
     if ((rc = bg_check_broadcast(n, np, BG_WNL_N_PARAMETERS, p, 0)) != BG_WNL_OK) return rc;
-    if ((rc = bg_check_broadcast(n, nt, 3, torques, 1)) != BG_WNL_OK) return rc;
+    if ((rc = bg_check_broadcast(n, nt, NT, torques, 1)) != BG_WNL_OK) return rc;
     if (q == NULL || u_ind == NULL || qdot == NULL || udot == NULL) return BG_WNL_ERR_NULL;
-    if (!bg_finite(q, n * 8) || !bg_finite(u_ind, n * 3)) return BG_WNL_ERR_NONFINITE;
+    if (!bg_finite(q, n * NQ) || !bg_finite(u_ind, n * NI)) return BG_WNL_ERR_NONFINITE;
     for (i = 0; i < n; ++i) {
-        rc = bg_wnl_point(q + 8 * i, u_ind + 3 * i, bg_row(p, np, i, BG_WNL_N_PARAMETERS),
-                          bg_row_or(torques, nt, i, 3, bg_wnl_zero_torques), qdot + 8 * i,
-                          udot + 8 * i);
+        rc = bg_wnl_point(q + NQ * i, u_ind + NI * i, bg_row(p, np, i, BG_WNL_N_PARAMETERS),
+                          bg_row_or(torques, nt, i, NT, bg_wnl_zero_torques), qdot + NQ * i,
+                          udot + NQ * i);
         if (rc != BG_WNL_OK) return rc;
     }
     return BG_WNL_OK;
@@ -5157,7 +5164,7 @@ int bg_wnl_state_derivatives(int64_t n, const double *q, const double *u_ind, in
 
 /* ---- integration (csrc/bg_integrate.c) ---------------------------------------------------- */
 
-#define BG_WNL_NY 11
+#define BG_WNL_NY (NQ + NI)
 
 /* One motion: the design, constant torques, where the outputs go, and the output calls'
    right-hand-side evaluations (counted in stats with the integrator's). */
@@ -5172,20 +5179,20 @@ typedef struct {
 static int bg_wnl_f(const bg_wnl_motion *m, const double *y, double *f, double *q_out,
                     double *u_out)
 {
-    double q[8], u[8], udot[8];
+    double q[NQ], u[NQ], udot[NQ];
     int j, rc;
-    for (j = 0; j < 8; ++j) q[j] = y[j];
+    for (j = 0; j < NQ; ++j) q[j] = y[j];
     rc = bg_wnl_newton_pitch(m->p, q);
     if (rc != BG_WNL_OK) return rc;
-    rc = bg_wnl_point(q, y + 8, m->p, m->torques, u, udot);
+    rc = bg_wnl_point(q, y + NQ, m->p, m->torques, u, udot);
     if (rc != BG_WNL_OK) return rc;
-    for (j = 0; j < 8; ++j) f[j] = u[j];
-    for (j = 0; j < 3; ++j) f[8 + j] = udot[bg_wnl_ind[j]];
+    for (j = 0; j < NQ; ++j) f[j] = u[j];
+    for (j = 0; j < NI; ++j) f[NQ + j] = udot[bg_wnl_ind[j]];
     if (q_out != NULL) {
-        for (j = 0; j < 8; ++j) q_out[j] = q[j];
+        for (j = 0; j < NQ; ++j) q_out[j] = q[j];
     }
     if (u_out != NULL) {
-        for (j = 0; j < 8; ++j) u_out[j] = u[j];
+        for (j = 0; j < NQ; ++j) u_out[j] = u[j];
     }
     return BG_WNL_OK;
 }
@@ -5202,10 +5209,10 @@ static int bg_wnl_output(void *ctx, int64_t i, double *y)
 {
     bg_wnl_motion *m = (bg_wnl_motion *) ctx;
     double f[BG_WNL_NY];
-    int rc = bg_wnl_f(m, y, f, m->q + 8 * i, m->u + 8 * i);
+    int rc = bg_wnl_f(m, y, f, m->q + NQ * i, m->u + NQ * i);
     if (rc != BG_WNL_OK) return rc;
     ++m->evaluations;
-    y[4] = m->q[8 * i + 4];
+    y[PITCH] = m->q[NQ * i + PITCH];
     return BG_WNL_OK;
 }
 
@@ -5230,12 +5237,12 @@ int bg_wnl_simulate(const double *p, const double *q0, const double *u_ind0,
     if (p == NULL || q0 == NULL || u_ind0 == NULL || t == NULL || q == NULL || u == NULL) {
         return BG_WNL_ERR_NULL;
     }
-    if (!bg_finite(p, BG_WNL_N_PARAMETERS) || !bg_finite(q0, 8)
-        || !bg_finite(u_ind0, 3) || !bg_finite(m.torques, 3) || !bg_finite(t, nt)) {
+    if (!bg_finite(p, BG_WNL_N_PARAMETERS) || !bg_finite(q0, NQ)
+        || !bg_finite(u_ind0, NI) || !bg_finite(m.torques, NT) || !bg_finite(t, nt)) {
         return BG_WNL_ERR_NONFINITE;
     }
-    for (j = 0; j < 8; ++j) y[j] = q0[j];
-    for (j = 0; j < 3; ++j) y[8 + j] = u_ind0[j];
+    for (j = 0; j < NQ; ++j) y[j] = q0[j];
+    for (j = 0; j < NI; ++j) y[NQ + j] = u_ind0[j];
     if (method == BG_WNL_RK45) {
         rc = bg_dopri54(BG_WNL_NY, bg_wnl_rhs, bg_wnl_output, &m, y, nt, t, rtol, atol, max_step,
                         first_step, max_steps, &st);

@@ -83,6 +83,7 @@ extern "C" {
 #define BG_WNL_N_Q 8
 #define BG_WNL_N_IND 3
 #define BG_WNL_N_TORQUES 3
+#define BG_WNL_N_CONSTRAINTS 5
 #define BG_WNL_N_PARAMETERS 26
 
 #define BG_WNL_RK45 0   /* Dormand-Prince 5(4), adaptive, error per step <= 1 in the norm below */
