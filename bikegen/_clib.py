@@ -12,7 +12,6 @@ import os
 import pathlib
 import warnings
 
-import numpy as np
 
 _LIB = None
 _TRIED = False

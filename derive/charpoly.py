@@ -20,8 +20,6 @@ a4 > 0, a3 > 0, a1 > 0 and Delta3 = a3 (a1 a2 - a0 a3) - a1^2 a4 > 0 (the thesis
 tilde-Delta_4, eq. 3.12), and Delta3 = v^2 (r4 v^4 + r2 v^2 + r0) (App. B).
 """
 
-import sympy as sp
-
 from .models import whipple as par
 
 #: Names of the per-design coefficients, in the order the kernels store them.

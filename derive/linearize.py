@@ -20,7 +20,7 @@ import sympy as sp
 
 from .models import whipple
 from .models import whipple as par   # the parameter symbols, as par.BY_NAME
-from .identities import canonical, to_algebraic, S, Co
+from .identities import canonical, S, Co
 from .progress import step
 
 

@@ -19,8 +19,6 @@ Rules (checked by ``bikegen.params``; every error names the parameter):
 
 import dataclasses
 
-import sympy as sp
-
 
 @dataclasses.dataclass(frozen=True)
 class Parameter:

@@ -2,7 +2,6 @@
 line and exit status 2."""
 
 import json
-import math
 import random
 
 import numpy as np
@@ -140,7 +139,7 @@ def test_eig_vectors_are_mode_shapes(capsys, tmp_path):
 def test_eigenvalue_figure_curves_cross_zero_at_the_boundaries(tmp_path):
     """The plotted weave real-part curve crosses zero at the closed-form weave speed and the
     capsize curve at the capsize speed (read back from the figure's line data)."""
-    from bikegen import modes, plots
+    from bikegen import plots
     p = whipple.benchmark_parameters()
     speeds = np.linspace(0, 10, 1001)
     b = whipple.boundaries(p)

@@ -41,7 +41,7 @@ def test_three_dof_coefficient_kernel_is_the_characteristic_polynomial():
     """A 3-DOF model whose matrices are linear in 4 parameters: the generated 'coefficients'
     function, evaluated through bikegen.stability.polynomial, equals det(M s^2 + v C1 s + g K0
     + v^2 K2) expanded by numpy from the eigenvalues of the state matrix (1e-9 relative)."""
-    casadi = pytest.importorskip("casadi")
+    pytest.importorskip("casadi")
     from bikegen import stability
     a, b, c, g = syms = sp.symbols("a b c g", real=True)
     lin = {"M": sp.Matrix([[2 + a, b, 0], [b, 3, c], [0, c, 1 + a]]),

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from bicycles import random_bicycle, stack
-from bikegen import bicycles, cli, sensitivity
+from bikegen import bicycles, cli
 from bikegen import whipple
 
 BACKENDS = ["numpy"] + (["c"] if whipple.backend() == "c" else [])

@@ -36,7 +36,7 @@ def claims():
              f"is d/dt of the holonomic constraint) -> {n_nonholonomic} nonholonomic constraints and "
              f"{n_speeds} independent speeds."))
     # which velocities the constraints determine
-    ind, dep = list(whipple.INDEPENDENT), list(whipple.DEPENDENT)
+    dep = list(whipple.DEPENDENT)
     A_e = A.xreplace(q_e).applyfunc(sp.trigsimp)
     dep_solvable = A_e.extract(list(range(5)), dep).rank() == 5
     # roll rate u4 appears in no contact constraint at the upright configuration
