@@ -203,6 +203,18 @@ def _inertia_label(body, ixx, iyy, izz, ixz):
     return f"{body} inertia ({ixx}, {iyy}, {izz}" + (f", {ixz})" if ixz else ")")
 
 
+def _principal_moments(a_xx, a_yy, a_zz, a_xz):
+    """Principal moments (p1 >= p2 in the x-z plane, p3 = I_yy) of inertia tensors with the one
+    product of inertia I_xz, elementwise over arrays; with the triangle inequality's largest
+    excess and the scale it is judged against: (p1, p2, p3, excess, scale)."""
+    mean = 0.5 * (a_xx + a_zz)
+    rad = np.hypot(0.5 * (a_xx - a_zz), a_xz)
+    p1, p2, p3 = mean + rad, mean - rad, a_yy
+    scale = np.maximum(np.maximum(p1, p2), p3)
+    excess = np.maximum.reduce([p1 - p2 - p3, p2 - p1 - p3, p3 - p1 - p2])
+    return p1, p2, p3, excess, scale
+
+
 def check_inertia(arrays, body, ixx, iyy, izz, ixz=None, strict=True):
     """Positive (semi)definite inertia tensor and the triangle inequality of its principal
     moments; small violations of the inequality (measured data) warn, larger ones raise."""
@@ -214,9 +226,7 @@ def check_inertia(arrays, body, ixx, iyy, izz, ixz=None, strict=True):
         return
     label = _inertia_label(body, ixx, iyy, izz, ixz)
     a_xx, a_yy, a_zz, a_xz = np.broadcast_arrays(a_xx, a_yy, a_zz, a_xz)
-    mean = 0.5 * (a_xx + a_zz)
-    rad = np.hypot(0.5 * (a_xx - a_zz), a_xz)
-    p1, p2, p3 = mean + rad, mean - rad, a_yy
+    p1, p2, p3, excess, scale = _principal_moments(a_xx, a_yy, a_zz, a_xz)
     if strict:
         bad = (p1 <= 0) | (p2 <= 0) | (p3 <= 0)
         problem = "is not positive definite"
@@ -228,8 +238,6 @@ def check_inertia(arrays, body, ixx, iyy, izz, ixz=None, strict=True):
         where = f" at index {idx}" if idx else ""
         raise ValueError(f"{label} {problem}{where}: principal moments "
                          f"{float(p1[idx]):.6g}, {float(p2[idx]):.6g}, {float(p3[idx]):.6g}")
-    scale = np.maximum(np.maximum(p1, p2), p3)
-    excess = np.maximum.reduce([p1 - p2 - p3, p2 - p1 - p3, p3 - p1 - p2])
     over = excess > 1e-12 * scale
     if over.any():
         idx = tuple(int(i) for i in np.argwhere(over)[0]) if over.ndim else ()
@@ -308,15 +316,11 @@ def rule_mask(table, names, rules):
             ixx, iyy, izz, ixz = rule["components"]
             a_xx, a_yy, a_zz = col[ixx], col[iyy], col[izz]
             a_xz = col[ixz] if ixz else zero
-            mean = 0.5 * (a_xx + a_zz)
-            rad = np.hypot(0.5 * (a_xx - a_zz), a_xz)
-            p1, p2, p3 = mean + rad, mean - rad, a_yy
+            p1, p2, p3, excess, scale = _principal_moments(a_xx, a_yy, a_zz, a_xz)
             if rule["strict"]:
                 ok &= (p1 > 0) & (p2 > 0) & (p3 > 0)
             else:
                 ok &= (p1 >= 0) & (p2 >= 0) & (p3 >= 0)
-            scale = np.maximum(np.maximum(p1, p2), p3)
-            excess = np.maximum.reduce([p1 - p2 - p3, p2 - p1 - p3, p3 - p1 - p2])
             ok &= ~(excess > TRIANGLE_TOLERANCE * scale)
         else:
             raise ValueError(f"unknown validity rule {kind!r} in the model spec")
