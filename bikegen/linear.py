@@ -26,14 +26,14 @@ from . import params as _params
 #: Speeds taking the single-call path: plain and numpy real scalars (not bool).
 _SCALARS = (float, int, np.floating, np.integer)
 
-class LinearModel:
+
+class LinearModel(_spec.ModelParameters):
     """The linear analysis of one model, bound to its spec and generated kernels."""
 
     def __init__(self, model, closed_form=None):
         self.spec, part, self._np = _spec.analysis(model, "linear")
-        self.part = part
+        super().__init__(self.spec)
         self.name = model
-        self.names = _spec.parameter_names(self.spec)
         self.coefficient_names = tuple(part["coefficients"])
         self.index = {name: k for k, name in enumerate(self.coefficient_names)}
         self.dof = int(part["dof"])
@@ -49,11 +49,8 @@ class LinearModel:
             raise ValueError(f"model {model!r}: no closed-form kernels for {self.dof} degrees "
                              f"of freedom with coefficients {' '.join(self.coefficient_names)}")
         self.degree = 2 * self.dof
-        self.prefix = part["prefix"]
         self.kernels = _clib.Kernels.from_spec(part, probe="coefficients")
         self.warm_run = int(part["warm_run"])  # the C grid kernel's cold-restart period
-        self._checks = _params.rule_checks(self.spec["rules"])
-        self._nominal = {k: dict(v) for k, v in self.spec["nominal"].items()}
 
     # -- backends and parameters -----------------------------------------------------------
     def backend(self, backend=None):
@@ -62,27 +59,6 @@ class LinearModel:
 
     def _c(self, name):
         return self.kernels.function(name)
-
-    def parameters(self, p):
-        """Validate ``p`` once; the returned object can be passed to every function here."""
-        return _params.validate(p, self.names, self._checks)
-
-    validate = parameters
-
-    def nominal(self, name=None):
-        """A nominal parameter set of the spec (the first one when ``name`` is None), as a
-        dict."""
-        if name is None:
-            name = next(iter(self._nominal))
-        return dict(self._nominal[name])
-
-    def load_parameters(self, path, uncertainties=False):
-        """Parameters from a BicycleParameters-style ``name = value[+/-uncertainty]`` file.
-
-        Names that are not parameters of this model are ignored, missing ones are an error
-        naming the file. With ``uncertainties=True`` returns (values, uncertainties).
-        """
-        return _params.load_parameters(path, self.names, uncertainties=uncertainties)
 
     # -- per design ------------------------------------------------------------------------
     def _numpy_columns(self, P):
@@ -235,7 +211,7 @@ class LinearModel:
         result = {names["oscillatory"]: b["oscillatory"].reshape(P.shape + (-1,)),
                   names["divergence"]: b["divergence"].reshape(P.shape + (-1,))}
         if P.shape == ():
-            result["stable"] = _stability.stable_intervals(coef[0], self.layout)
+            result["stable"] = self.stable_intervals(coef[0])
         return result
 
     def _per_point(self, kind, p, v, backend, out=None):
@@ -367,7 +343,7 @@ class LinearModel:
         result = {names["oscillatory"]: weave.reshape(P.shape + (2,)),
                   names["divergence"]: capsize.reshape(P.shape + (1,))}
         if P.shape == ():
-            result["stable"] = stable_intervals(coef[0], self.index)
+            result["stable"] = self.stable_intervals(coef[0])
         return result
 
     def state_space(self, p, v, backend=None):

@@ -118,7 +118,7 @@ def _single_rows(arrays):
     return rows
 
 
-class NonlinearModel:
+class NonlinearModel(_spec.ModelParameters):
     """The nonlinear analysis of one model, bound to its spec (sizes, independent and
     dependent speeds, the coordinates roll, pitch and steer, entry points, error codes) and
     its generated numpy kernels (constraint, eom, holonomic, energy)."""
@@ -126,9 +126,8 @@ class NonlinearModel:
     def __init__(self, model):
         self.spec, part, self._np = _spec.analysis(model, "nonlinear")
         self.part = part
+        super().__init__(self.spec)
         self.name = model
-        self.names = _spec.parameter_names(self.spec)
-        self._rules = _params.rule_checks(self.spec["rules"])
         self.nq, self.ni = len(part["q"]), len(part["independent"])
         self.nT, self.nc = len(part["torques"]), int(part["n_constraints"])
         self._ind, self._dep = list(part["independent"]), list(part["dependent"])
@@ -143,10 +142,7 @@ class NonlinearModel:
         self._c = self.kernels.function
         self._check = self.kernels.check
 
-    def _validate(self, p):
-        return _params.validate(p, self.names, self._rules)
-
-    parameters = _validate
+    _validate = _spec.ModelParameters.parameters
 
     # -- per-point kernels on (n, k) rows ---------------------------------------------------
     def _p_rows(self, P, shape):

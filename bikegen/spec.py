@@ -10,6 +10,8 @@ import importlib
 import json
 import pathlib
 
+from . import params as _params
+
 
 def _generated():
     return importlib.import_module("bikegen.generated")
@@ -50,3 +52,33 @@ def analysis(name, which):
 
 def parameter_names(spec):
     return tuple(p["name"] for p in spec["parameters"])
+
+
+class ModelParameters:
+    """A model's parameters as its spec declares them, shared by the runtimes of its analyses:
+    the names in kernel order, validation by the spec's rules, the nominal sets, parameter
+    files."""
+
+    def __init__(self, spec):
+        self.names = parameter_names(spec)
+        self._checks = _params.rule_checks(spec["rules"])
+        self._nominal = {k: dict(v) for k, v in spec["nominal"].items()}
+
+    def parameters(self, p):
+        """Validate ``p`` once; the returned object can be passed to every function here."""
+        return _params.validate(p, self.names, self._checks)
+
+    validate = parameters
+
+    def nominal(self, name=None):
+        """A nominal parameter set of the spec (the first one when ``name`` is None), as a
+        dict."""
+        return dict(self._nominal[name or next(iter(self._nominal))])
+
+    def load_parameters(self, path, uncertainties=False):
+        """Parameters from a BicycleParameters-style ``name = value[+/-uncertainty]`` file.
+
+        Names that are not parameters of this model are ignored, missing ones are an error
+        naming the file. With ``uncertainties=True`` returns (values, uncertainties).
+        """
+        return _params.load_parameters(path, self.names, uncertainties=uncertainties)

@@ -9,6 +9,7 @@ import numpy as np
 from . import _clib, _parallel, spec as _spec
 from . import params as _params
 
+
 def _as_vectors(name, value, size):
     arr = _params.as_speeds(value, name)
     if arr.ndim == 0 or arr.shape[-1] != size:
@@ -20,21 +21,18 @@ def _as_vectors(name, value, size):
 _address = _clib.address
 
 
-class StateModel:
+class StateModel(_spec.ModelParameters):
     """The state analysis of one model, bound to its spec and generated kernels."""
 
     def __init__(self, model):
         self.spec, part, self._np = _spec.analysis(model, "state")
-        self.part = part
+        super().__init__(self.spec)
         self.name = model
-        self.names = _spec.parameter_names(self.spec)
         self.state_names = tuple(part["state"])
         self.input_names = tuple(part["input"])
         self.nx, self.nu = len(self.state_names), len(self.input_names)
         self._bounds = tuple((b["index"], b["magnitude_below"], b["text"], b["interval"])
                              for b in part["state_bounds"])
-        self._checks = _params.rule_checks(self.spec["rules"])
-        self._nominal = {k: dict(v) for k, v in self.spec["nominal"].items()}
         self.kernels = _clib.Kernels.from_spec(part, probe="f")
         self._nonfinite = self.kernels.code("NONFINITE")
         self._domain = self.kernels.errors[self.kernels.code("DOMAIN")]
@@ -44,16 +42,6 @@ class StateModel:
         self._numpy_names = {"rk4_step": "rk4"}    # C entry point -> numpy kernel
 
     # -- validation and broadcasting -------------------------------------------------------
-    def parameters(self, p):
-        """Validate ``p`` once; the returned object can be passed to every function here."""
-        return _params.validate(p, self.names, self._checks)
-
-    validate = parameters
-
-    def nominal(self, name=None):
-        """A nominal parameter set of the spec (the first when ``name`` is None), as a dict."""
-        return dict(self._nominal[name or next(iter(self._nominal))])
-
     def _check_bounds(self, X):
         for k, limit, text, interval in self._bounds:
             bad = ~(np.abs(X[:, k]) < limit)
