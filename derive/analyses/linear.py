@@ -61,12 +61,13 @@ def _matrix_exprs(lin, n):
             for j in range(n)]
 
 
-def functions(module, lin):
+def functions(module, lin, table=None):
     """CasADi functions 'canonical' (p -> 4 n^2) and 'coefficients' (p -> the per-design
     table): the closed-form table of derive.charpoly (a0 b1 c0 c2 d1 d3 e0 e2 r0 r2 r4, which
     the closed-form C kernels read) when :func:`closed_form` holds; otherwise the n-DOF table
     of :func:`stability_layout` (its ``columns``). Gravity is the parameter the declaration
-    names ``gravity`` (default ``g``)."""
+    names ``gravity`` (default ``g``). ``table``: :func:`stability_layout` of ``lin`` when the
+    caller has it already."""
     syms = module.SYMBOLS
     n = lin["M"].shape[0]
     canonical = sx.function("canonical", [syms], [_matrix_exprs(lin, n)], ["p"], ["canonical"])
@@ -76,7 +77,7 @@ def functions(module, lin):
                                for i in range(n)])
             for name in ("M", "C1", "K0", "K2")}
     g = p[module.MODEL.names.index(module.MODEL.analyses["linear"].get("gravity", "g"))]
-    layout, columns = stability_layout(lin)
+    layout, columns = table or stability_layout(lin)
     if closed_form(layout):
         speed = charpoly.speed_coefficients(mats["M"], mats["C1"], mats["K0"], mats["K2"], g=g)
         hurwitz = charpoly.hurwitz_coefficients(*speed)
@@ -153,7 +154,8 @@ def derive(module):
     decl = model.analyses["linear"]
     lin = module.linearized()
     with step(f"CasADi functions: {model.name} linear"):
-        fns = functions(module, lin)
+        table = stability_layout(lin)
+        fns = functions(module, lin, table)
     n = lin["M"].shape[0]
     base = model.output_name("linear")
     prefix = f"bg_{base}"
@@ -172,7 +174,7 @@ def derive(module):
         coefficient_list=list(charpoly.COEFFICIENTS),
         warm_run=WARM_RUN,
     )
-    layout, _ = stability_layout(lin)
+    layout = table[0]
     closed = closed_form(layout)
     spec = {
         "prefix": prefix,

@@ -39,10 +39,11 @@ def functions(module, lin):
     """CasADi function 'coefficient_jacobian' (p -> n_coefficients * n_parameters); the
     closed-form 2-DOF table only (the implicit differentiation of the runtime is written for
     it)."""
-    if not linear.closed_form(linear.stability_layout(lin)[0]):
+    table = linear.stability_layout(lin)
+    if not linear.closed_form(table[0]):
         raise NotImplementedError(f"{module.MODEL.name}: the sensitivity analysis needs the "
                                   "closed-form 2-DOF table (two degrees of freedom, det K2 = 0)")
-    coefficients = linear.functions(module, lin)[1]
+    coefficients = linear.functions(module, lin, table)[1]
     n = len(module.MODEL.names)
     p = ca.SX.sym("p", n)
     jac = ca.jacobian(coefficients(p), p)
