@@ -189,6 +189,58 @@ def sweep(table, n_designs, n_speeds, quick):
     table.note("time units: per point / per design; ratios: reference time / this time")
 
 
+def rider_lean_sweep(table, quick):
+    """The leaning rider (6 states, degree-6 polynomial): eigenvalues per point beside numpy's
+    eigvals of the same prebuilt 6 x 6 state matrices and BicycleParameters' calc_eigen."""
+    from bikegen import whipple_rider_lean as wrl
+    rng = np.random.default_rng(4)
+    n_designs, n_speeds = (20, 200) if quick else (100, 1000)
+    base = wrl.browser_jason_parameters()
+    designs = {k: (val * rng.uniform(0.9, 1.1, (n_designs, 1)) if k in ("mg", "l6", "d4", "mc")
+                   else val) for k, val in base.items()}
+    designs["k9"] = rng.uniform(0.0, 400.0, (n_designs, 1))
+    designs["c9"] = rng.uniform(0.0, 60.0, (n_designs, 1))
+    v = np.linspace(0.0, 10.0, n_speeds)[None, :]
+    npts = n_designs * n_speeds
+    group = f"leaning rider (6 states), {n_designs} designs x {n_speeds} speeds, 1 thread"
+    os.environ["BIKEGEN_NUM_THREADS"] = "1"
+    P = wrl.parameters(designs)
+    A, _ = wrl.state_space(P, v)
+    A = np.ascontiguousarray(A.reshape(-1, 6, 6))
+    sub = min(npts, 20_000)
+    t_np = table.add(group, "numpy.linalg.eigvals, prebuilt (N,6,6)", "per point",
+                     timeit(lambda: np.linalg.eigvals(A[:sub]), repeat=3), sub)
+    # equal accuracy: every eigenvalue of ours within 1e-9 of the spectral radius of numpy's
+    ours = wrl.eigenvalues(P, v).reshape(-1, 6)
+    ref = np.linalg.eigvals(A[:sub])
+    dist = np.abs(ours[:sub, :, None] - ref[:, None, :]).min(axis=-1).max(axis=-1)
+    worst = float((dist / np.maximum(1.0, np.abs(ref).max(axis=-1))).max())
+    table.note(f"leaning rider: largest eigenvalue difference from numpy's eigvals, relative to "
+               f"the spectral radius: {worst:.1e} (over {sub} points)")
+    buf = np.empty((n_designs, n_speeds, 6), dtype=complex)
+    table.add(group, "whipple_rider_lean.eigenvalues (C), out= buffer reused", "per point",
+              timeit(lambda: wrl.eigenvalues(P, v, out=buf), repeat=5), npts, ref=t_np,
+              goal=("ratio", 20))
+    table.add(group, "whipple_rider_lean.eigenvalues (numpy backend)", "per point",
+              timeit(lambda: wrl.eigenvalues(P, v[:, :50], backend="numpy"), repeat=3),
+              n_designs * 50, ref=t_np)
+    ok = np.empty((n_designs, n_speeds), dtype=bool)
+    table.add(group, "whipple_rider_lean.is_stable (C), out= buffer reused", "per point",
+              timeit(lambda: wrl.is_stable(P, v, out=ok), repeat=5), npts, ref=t_np)
+    try:
+        from bicycleparameters.models import MooreRiderLean2012Model
+        from bicycleparameters.parameter_sets import MooreRiderLean2012ParameterSet
+        speeds = np.linspace(0.0, 10.0, 100)
+        model = MooreRiderLean2012Model(MooreRiderLean2012ParameterSet(dict(base, v=0.0)))
+        table.add(group, "BicycleParameters MooreRiderLean2012Model.calc_eigen", "per point",
+                  timeit(lambda: model.calc_eigen(v=speeds), repeat=3), speeds.size, ref=t_np)
+    except Exception as exc:  # not installed or API differs: say so
+        table.note(f"BicycleParameters (rider lean) not measured: {type(exc).__name__}: {exc}")
+    table.add(f"leaning rider boundaries of {n_designs} designs",
+              "whipple_rider_lean.boundaries (Hurwitz polynomials)", "per design",
+              timeit(lambda: wrl.boundaries(P), repeat=3), n_designs)
+
+
 def _cpu_time():
     return time.process_time()
 
@@ -499,6 +551,7 @@ def main(argv=None):
     table = Table()
     n = 200 if args.quick else 1000
     sweep(table, n, n, args.quick)
+    rider_lean_sweep(table, args.quick)
     calls(table)
     plant_calls(table)
     extra = [m for m in ("nonlinear",) if (ROOT / "bench" / f"{m}.py").exists()]

@@ -6,7 +6,7 @@ characteristic polynomial, eigenvalues, stability and its closed-form boundaries
 Everything model-specific comes from the model's spec (``bikegen.spec``: parameter names and
 rules, coordinates, the coefficient layout, C entry points and error codes) and its generated
 numpy kernels. Equation references are to Meijaard et al. (2007) for the model
-M q'' + v C1 q' + (g K0 + v^2 K2) q = f and to Pozza (2009), ch. 3 and App. B, for the
+M q'' + (C0 + v C1) q' + (g K0 + v^2 K2) q = f (C0 = 0 for the Whipple) and to Pozza (2009), ch. 3 and App. B, for the
 polynomial and the Lienard-Chipart conditions. For two degrees of freedom the per-design
 coefficients are a0 b1 c0 c2 d1 d3 e0 e2 r0 r2 r4 (the spec's ``coefficients``):
 
@@ -40,7 +40,10 @@ class LinearModel(_spec.ModelParameters):
         self.coordinates = tuple(part["coordinates"])
         self.layout = part["stability"]                 # the n-DOF table (bikegen.stability)
         self.boundary_names = dict(part["boundary_names"])
-        self.gravity = part["gravity"]                  # the parameter that is g
+        self.gravity = part["gravity"]                  # the parameter that is g, or None
+        # the canonical matrices in kernel order: M, C1, K0, K2, with C0 (speed-independent
+        # damping) after M for a model that has it
+        self.matrices = tuple(part.get("matrices", ("M", "C1", "K0", "K2")))
         quartic = bool(part["closed_form"])
         # two degrees of freedom: the closed-form C kernels (quartic roots, warm starts,
         # closed-form boundaries); otherwise, or on request, the generic n-DOF path
@@ -75,7 +78,8 @@ class LinearModel(_spec.ModelParameters):
         return np.stack([np.broadcast_to(c, (n,)) for c in cols], axis=-1)
 
     def canonical_table(self, P, backend):
-        return self._design_table("canonical", 4 * self.dof * self.dof, P, backend)
+        return self._design_table("canonical", len(self.matrices) * self.dof * self.dof, P,
+                                  backend)
 
     def coefficient_table(self, P, backend):
         key = ("coefficients", backend)
@@ -90,15 +94,19 @@ class LinearModel(_spec.ModelParameters):
         return out
 
     def canonical(self, p, backend=None):
-        """(M, C1, K0, K2), each of shape p.shape + (n, n); rows/columns the coordinates.
+        """The canonical matrices (the spec's ``matrices``: M, C1, K0, K2, or M, C0, C1, K0, K2
+        for a model with speed-independent damping), each of shape p.shape + (n, n);
+        rows/columns the coordinates.
 
-        Units (coordinates in rad, inputs in N m): M kg m^2, C1 kg m^2 (per m/s of speed),
-        K0 kg m (per m/s^2 of g), K2 kg (per (m/s)^2). Meijaard et al. (2007), eq. (2.1).
+        Units (coordinates in rad, inputs in N m): M kg m^2, C0 kg m^2/s, C1 kg m^2 (per m/s of
+        speed), K0 kg m (per m/s^2 of g; a model without a ``gravity`` parameter: kg m^2/s^2,
+        the whole stiffness at rest), K2 kg (per (m/s)^2). Meijaard et al. (2007), eq. (2.1).
         """
         P = self.parameters(p)
         n = self.dof
-        table = self.canonical_table(P, self.backend(backend)).reshape(P.shape + (4, n, n))
-        return tuple(table[..., k, :, :] for k in range(4))
+        k = len(self.matrices)
+        table = self.canonical_table(P, self.backend(backend)).reshape(P.shape + (k, n, n))
+        return tuple(table[..., j, :, :] for j in range(k))
 
     def coefficients(self, p, backend=None):
         """Speed-independent coefficients (the spec's ``coefficients``), shape p.shape + (k,).
@@ -160,9 +168,9 @@ class LinearModel(_spec.ModelParameters):
         if kind == "is_stable":
             out = np.empty(1, dtype=np.uint8)
         elif kind == "eigenvalues":
-            out = np.empty(4, dtype=np.complex128)
+            out = np.empty(self.degree, dtype=np.complex128)
         else:
-            out = np.empty(5)
+            out = np.empty(self.degree + 1)
         rc = self._c(kind + "_grid")(1, coef, 1, _clib.address(speed), 0, 1, _clib.address(out))
         if rc:
             self.kernels.check(rc, kind)
@@ -216,7 +224,8 @@ class LinearModel(_spec.ModelParameters):
 
     def _per_point(self, kind, p, v, backend, out=None):
         backend = self.backend(backend)
-        if not self.closed_form:
+        if not self.closed_form and (backend != "c" or self._c(kind) is None):
+            # numpy (bikegen.stability) on the per-design table
             return self._generic_per_point(kind, p, v, backend, out)
         if (out is None and backend == "c" and isinstance(v, _SCALARS)
                 and not isinstance(v, bool)):
@@ -226,7 +235,8 @@ class LinearModel(_spec.ModelParameters):
         P, v, shape, grid = self._layout(p, v)
         coef = self.coefficient_table(P, backend)
         total = int(np.prod(shape, dtype=np.int64))
-        width, dtype = {"charpoly": (5, np.float64), "eigenvalues": (4, np.complex128),
+        width, dtype = {"charpoly": (self.degree + 1, np.float64),
+                        "eigenvalues": (self.degree, np.complex128),
                         "is_stable": (1, np.uint8)}[kind]
         if total == 0 and out is None:                  # nothing to compute
             return (np.empty(shape, dtype=bool) if kind == "is_stable"
@@ -354,16 +364,18 @@ class LinearModel(_spec.ModelParameters):
         v = _params.as_speeds(v)
         shape = np.broadcast_shapes(P.shape, v.shape)
         n = self.dof
-        can = self.canonical_table(P, backend).reshape(P.shape + (4, n, n))
-        M, C1, K0, K2 = (can[..., k, :, :] for k in range(4))
-        g = P[self.gravity][..., None, None]
+        can = self.canonical_table(P, backend).reshape(P.shape + (len(self.matrices), n, n))
+        mats = {name: can[..., k, :, :] for k, name in enumerate(self.matrices)}
+        M, C1, K0, K2 = mats["M"], mats["C1"], mats["K0"], mats["K2"]
+        g = P[self.gravity][..., None, None] if self.gravity else 1.0
         vv = v[..., None, None]
         Minv = inverse2(M) if n == 2 else np.linalg.inv(M)
         K = g * K0 + vv**2 * K2
+        C = vv * C1 + mats["C0"] if "C0" in mats else vv * C1
         A = np.zeros(shape + (2 * n, 2 * n))
         A[..., 0:n, n:] = np.eye(n)
         A[..., n:, 0:n] = -Minv @ K
-        A[..., n:, n:] = -Minv @ (vv * C1)
+        A[..., n:, n:] = -Minv @ C
         B = np.zeros(shape + (2 * n, n))
         B[..., n:, :] = np.broadcast_to(Minv, shape + (n, n))
         return A, B

@@ -29,11 +29,7 @@ conversion BicycleParameters uses; tests/data/make_moore_reference.py).
 
 import numpy as np
 
-#: Moore's parameter names, in the order :func:`moore_parameters` returns them.
-NAMES = ("rf", "rr", "d1", "d2", "d3", "l1", "l2", "l3", "l4", "mc", "md", "me", "mf",
-         "ic11", "ic22", "ic33", "ic31", "id11", "id22", "ie11", "ie22", "ie33", "ie31",
-         "if11", "if22", "g")
-
+from . import spec as _spec
 
 def _rotated(ixx, iyy, izz, ixz, s, c):
     """Components (11, 22, 33, 31) of the tensor [[ixx, 0, ixz], [0, iyy, 0], [ixz, 0, izz]]
@@ -48,8 +44,10 @@ def moore_parameters(p):
     """Moore (2012) parameters of benchmark parameters ``p`` (a mapping of the 26 names of
     ``bikegen.whipple.PARAMETERS`` to floats or arrays, or a validated Parameters object).
 
-    Returns a dict name -> float (one design) or array (broadcast shape of ``p``), with the
-    names of :data:`NAMES`; units in the module docstring.
+    Returns a dict name -> float (one design) or array (broadcast shape of ``p``), the 26
+    parameters of the module docstring in the order of the leaning-rider model's parameters
+    (BicycleParameters' names, which Moore's Whipple parameters are: the leaning rider's
+    without its upper body and lean joint); units in the module docstring.
     """
     from bikegen import whipple   # the 26 names and their validation
     P = whipple.parameters(p)
@@ -75,5 +73,8 @@ def moore_parameters(p):
     out["ie11"], out["ie22"], out["ie33"], out["ie31"] = _rotated(
         a["IHxx"], a["IHyy"], a["IHzz"], a["IHxz"], s, c)
     scalar = P.shape == ()
+    order = [name for name in _spec.parameter_names(_spec.model("whipple_rider_lean"))
+             if name in out]
+    assert len(order) == len(out)
     return {name: (float(out[name]) if scalar else np.array(out[name], dtype=float))
-            for name in NAMES}
+            for name in order}

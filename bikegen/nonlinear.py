@@ -133,7 +133,6 @@ class NonlinearModel(_spec.ModelParameters):
         self._ind, self._dep = list(part["independent"]), list(part["dependent"])
         coords = part["coordinates"]
         self.roll, self.steer, self.pitch_index = coords["roll"], coords["steer"], coords["pitch"]
-        self.pitch_start = self.names.index(part["pitch_start"])
         # codes the spec marks as input errors raise ValueError, the others KernelError
         self.kernels = _clib.Kernels.from_spec(part, failure=KernelError,
                                                probe="state_derivatives")
@@ -323,10 +322,16 @@ class NonlinearModel(_spec.ModelParameters):
     def _torque_rows(self, t):
         return np.zeros((0, self.nT)) if t is None else t
 
+    def pitch_start(self, pt):
+        """The upright pitch (rad) of parameter rows ``pt`` (n, k), where Newton's method on the
+        pitch starts (the generated kernel ``pitch_start``: the Whipple's lam)."""
+        (out,) = self._numpy("pitch_start", pt.shape[0], pt)
+        return out[:, 0]
+
     def pitch(self, p, roll, steer, backend=None):
-        """Pitch q5 (rad) with the front wheel on the ground, h(roll, q5, steer) = 0, by Newton's
-        method from q5 = lam to machine precision (|last step| <= 8 eps (1 + |q5|)). roll, steer
-        (rad) broadcast with each other and with p. Upright, q5 = lam."""
+        """Pitch (rad) with the front wheel on the ground, h(roll, pitch, steer) = 0, by Newton's
+        method from the upright pitch (:meth:`pitch_start`) to machine precision (|last step|
+        <= 8 eps (1 + |pitch|)). roll, steer (rad) broadcast with each other and with p."""
         backend, P, pt, r, shape = self._setup(p, backend, roll=(roll, None),
                                                steer=(steer, None))
         n = r["roll"].size
@@ -335,7 +340,7 @@ class NonlinearModel(_spec.ModelParameters):
         else:
             q = np.zeros((n, self.nq))
             q[:, self.roll], q[:, self.steer] = r["roll"], r["steer"]
-            q[:, self.pitch_index] = pt[:, self.pitch_start]
+            q[:, self.pitch_index] = self.pitch_start(pt)
             out = self._newton(q, pt, "numpy")[:, self.pitch_index]
         out = out.reshape(shape)
         return float(out) if out.ndim == 0 else out

@@ -19,7 +19,10 @@ Hurwitz-determinant conditions. ``layout`` (the JSON spec written by
      "divergence": "a4", "oscillatory": "D3",
      "columns": ["a0", "b1", ..., "D3_0", "D3_2", "D3_4"]}
 
-Condition ``name`` is the polynomial v^shift sum_terms table[column] v^power (powers even);
+Condition ``name`` is the polynomial v^shift sum_terms table[column] v^power (powers even;
+with speed-independent damping C0, det(M s^2 + (C0 + v C1) s + K0 + v^2 K2), the layout has
+``"parity": false``, c_{i,j} for every j <= i and powers of both parities: then every
+polynomial is evaluated and solved in v itself instead of x = v^2);
 Lienard-Chipart: with a0 > 0 every root has negative real part iff every condition is > 0.
 Stability can change only at a root of ``divergence`` (a_N = 0: a real root through 0; the
 Whipple's capsize) or of ``oscillatory`` (Delta_{N-1} = 0: two roots with s_i + s_j = 0, a
@@ -53,16 +56,36 @@ def _horner(table, columns_by_power, x):
     return acc
 
 
+def _parity(layout):
+    """True when a_i = v^(i mod 2) P_i(v^2) (no speed-independent damping; see the module
+    docstring): the polynomials are then evaluated and solved in x = v^2, otherwise in x = v."""
+    return layout.get("parity", True)
+
+
 def _coefficient_columns(layout):
-    """[{x power: column}] for a_0 .. a_N, x = v^2, with a_i = v^(i mod 2) sum c x^power."""
+    """[{x power: column}] for a_0 .. a_N: with parity x = v^2 and a_i = v^(i mod 2) sum c x^power,
+    otherwise x = v and a_i = sum c x^power."""
     out = [{} for _ in range(layout["degree"] + 1)]
+    parity = _parity(layout)
     for c in layout["coefficients"]:
-        out[c["i"]][(c["j"] - c["i"] % 2) // 2] = c["column"]
+        power = (c["j"] - c["i"] % 2) // 2 if parity else c["j"]
+        out[c["i"]][power] = c["column"]
     return out
 
 
-def _condition_columns(condition):
-    return {t["power"] // 2: t["column"] for t in condition["terms"]}
+def _condition_columns(condition, layout):
+    step = 2 if _parity(layout) else 1
+    return {t["power"] // step: t["column"] for t in condition["terms"]}
+
+
+def _variable(layout, v):
+    """The polynomials' variable at speeds v: v^2 with parity, v otherwise."""
+    return v * v if _parity(layout) else v
+
+
+def _speeds(layout, x):
+    """Speeds of the variable's values x (the inverse of :func:`_variable` on v > 0)."""
+    return np.sqrt(x) if _parity(layout) else x
 
 
 def _times_speed_power(value, v, x, m):
@@ -80,20 +103,25 @@ def _broadcast(table, v):
 
 def polynomial(table, layout, v):
     """Coefficients of s^N .. s^0 (shape broadcast(table.shape[:-1], v.shape) + (N + 1,)) at
-    speeds v (m/s): a_i = v^(i mod 2) sum_j c_{i,j} v^(j - i mod 2), Horner in v^2."""
+    speeds v (m/s): a_i = v^(i mod 2) sum_j c_{i,j} v^(j - i mod 2), Horner in v^2 (with
+    parity; otherwise a_i = sum_j c_{i,j} v^j, Horner in v)."""
     table, v, x = _broadcast(table, v)
+    parity = _parity(layout)
+    if not parity:
+        x = v
     a = []
     for i, columns in enumerate(_coefficient_columns(layout)):
         reduced = _horner(table, columns, x)
-        a.append(reduced * v if i % 2 else reduced)
+        a.append(reduced * v if (i % 2 and parity) else reduced)
     return np.stack(np.broadcast_arrays(*a), axis=-1)
 
 
 def conditions(table, layout, v):
     """{name: value} of every Lienard-Chipart condition at speeds v (broadcast shape)."""
     table, v, x = _broadcast(table, v)
-    return {c["name"]: _times_speed_power(_horner(table, _condition_columns(c), x), v, x,
-                                          c["shift"])
+    var = x if _parity(layout) else v
+    return {c["name"]: _times_speed_power(_horner(table, _condition_columns(c, layout), var),
+                                          v, x, c["shift"])
             for c in layout["conditions"]}
 
 
@@ -189,9 +217,10 @@ def _positive_roots(c):
     return np.sort(x, axis=1)
 
 
-def _condition_coefficients(table, condition):
-    """Ascending coefficients in x = v^2 of a condition's P (rows (n, degree + 1))."""
-    columns = _condition_columns(condition)
+def _condition_coefficients(table, condition, layout):
+    """Ascending coefficients in the variable (x = v^2 with parity, else v) of a condition's
+    P (rows (n, degree + 1))."""
+    columns = _condition_columns(condition, layout)
     out = np.zeros((table.shape[0], max(columns, default=0) + 1))
     for p, column in columns.items():
         out[:, p] = table[:, column]
@@ -199,20 +228,21 @@ def _condition_coefficients(table, condition):
 
 
 def _condition_roots(table, layout):
-    """{name: x} with x (n, k) the positive real roots in x = v^2 of every condition's P,
-    ascending, NaN-padded, for the rows of a 2-d table."""
-    return {c["name"]: _positive_roots(_condition_coefficients(table, c))
+    """{name: x} with x (n, k) the positive real roots in the variable (x = v^2 with parity, else
+    x = v) of every condition's P, ascending, NaN-padded, for the rows of a 2-d table."""
+    return {c["name"]: _positive_roots(_condition_coefficients(table, c, layout))
             for c in layout["conditions"]}
 
 
 # -- boundaries -------------------------------------------------------------------------------
 def _symmetric_pair(table, layout, x):
-    """y = s^2 of the pair {s, -s} of roots at the speeds v = sqrt(x) (x (n, k), NaN allowed):
-    the root of O(y) = a_1 y^(n-1) + a_3 y^(n-2) + ... + a_{N-1} (odd coefficients over v) with
-    the smallest relative residual in E(y) = a_0 y^n + a_2 y^(n-1) + ... + a_N. Complex (n, k),
-    NaN where x is NaN or O is constant there (no common root)."""
+    """y = s^2 of the pair {s, -s} of roots at the speeds of the variable's values x (v = sqrt(x)
+    with parity, v = x otherwise; x (n, k), NaN allowed): the root of
+    O(y) = a_1 y^(n-1) + a_3 y^(n-2) + ... + a_{N-1} (with parity, odd coefficients over v: the
+    same roots) with the smallest relative residual in E(y) = a_0 y^n + a_2 y^(n-1) + ... + a_N.
+    Complex (n, k), NaN where x is NaN or O is constant there (no common root)."""
     a = np.stack([_horner(table[:, None, :], cols, x) for cols in _coefficient_columns(layout)],
-                 axis=-1)                                  # a_i / v^(i mod 2), (n, k, N + 1)
+                 axis=-1)                     # a_i (/ v^(i mod 2) with parity), (n, k, N + 1)
     even, odd = a[..., 0::2], a[..., 1::2]
     y = np.full(x.shape, np.nan + 0j)
     flat_odd = odd.reshape(-1, odd.shape[-1])
@@ -267,7 +297,7 @@ def boundaries(table, layout):
     y = _symmetric_pair(flat, layout, x)
     with np.errstate(invalid="ignore"):
         imaginary = (np.abs(y.imag) <= REAL_PAIR_TOLERANCE * np.abs(y)) & (y.real < 0)
-        speed = np.sqrt(x)
+        speed = _speeds(layout, x)
         omega = np.sqrt(-y.real)
     oscillatory, frequency = _compact(np.where(imaginary, speed, np.nan),
                                       np.where(imaginary, omega, np.nan))
@@ -276,10 +306,10 @@ def boundaries(table, layout):
     def shaped(a):
         return a.reshape(shape + a.shape[-1:])
 
-    return {"divergence": shaped(np.sqrt(found[layout["divergence"]])),
+    return {"divergence": shaped(_speeds(layout, found[layout["divergence"]])),
             "oscillatory": shaped(oscillatory), "frequency": shaped(frequency),
             "real_pair": shaped(real_pair),
-            "conditions": {name: shaped(np.sqrt(r)) for name, r in found.items()}}
+            "conditions": {name: shaped(_speeds(layout, r)) for name, r in found.items()}}
 
 
 def stable_intervals(row, layout):
@@ -295,7 +325,7 @@ def stable_intervals(row, layout):
     """
     row = np.asarray(row, dtype=np.float64).reshape(1, -1)
     x = np.concatenate([r.ravel() for r in _condition_roots(row, layout).values()])
-    cuts = [0.0] + [float(c) for c in np.unique(np.sqrt(x[np.isfinite(x)]))]
+    cuts = [0.0] + [float(c) for c in np.unique(_speeds(layout, x[np.isfinite(x)]))]
     tests = [0.5 * (a + b) for a, b in zip(cuts[:-1], cuts[1:])] + [2.0 * cuts[-1] + 1.0]
     highs = cuts[1:] + [np.inf]
     stable = is_stable(row[0], layout, np.array(tests))

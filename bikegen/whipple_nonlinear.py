@@ -102,7 +102,7 @@ def steady_turn(p, roll, v, steer=None, backend=None):
     def evaluate(delta):
         q = np.zeros((1, model.nq))
         q[0, model.roll], q[0, model.steer] = roll, delta
-        q[0, model.pitch_index] = pt[0, model.pitch_start]
+        q[0, model.pitch_index] = model.pitch_start(pt[:1])[0]
         q = model._newton(q, pt, backend)
         unit = model._dependent(q, np.array([[0.0, -1.0, 0.0]]), pt, backend)
         speed = math.hypot(unit[0, 0], unit[0, 1])

@@ -27,7 +27,7 @@ extern "C" {
    evaluation); bg_linalg.c holds their one external definition each, for calls that are not
    inlined. */
 
-#define BG_LU_MAX 8
+#define BG_LU_MAX 16
 
 /* In-place LU factorization with partial pivoting of the n x n row-major matrix a
    (P a = L U, unit lower L below the diagonal, U on and above it; piv[k] is the row swapped

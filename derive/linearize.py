@@ -1,63 +1,93 @@
-"""Linearization of the Whipple model about upright, straight-ahead motion at speed v.
+"""Linearization of a bicycle model about upright, straight-ahead motion at speed v.
 
-Produces M q'' + v C1 q' + (g K0 + v^2 K2) q = f, q = [roll, steer] (Meijaard et al. 2007,
-eq. 2.1 / Appendix A in its sign conventions: roll positive to the right, steer positive to the
-right about the downward steer axis).
+Produces M q'' + (C0 + v C1) q' + (g K0 + v^2 K2) q = B f for the coordinates and inputs a model
+module declares in its ``LINEARIZATION`` (for the Whipple model q = [roll, steer], C0 = 0,
+Meijaard et al. 2007, eq. 2.1 / Appendix A in its sign conventions: roll positive to the right,
+steer positive to the right about the downward steer axis). When the declaration names no
+``gravity`` (a model whose stiffness at rest has parts without a factor g, such as a joint
+spring), K0 is the whole speed-independent stiffness (g K0 with g = 1).
 
 Method (no symbolic solve of the constraints at a general configuration): perturb
-q = q_e + eps Q, u = u_e + eps U about the steady motion q4 = q7 = 0, q5 = lam, u6 = -v/rR and
-keep first order terms of
+q = q_e + eps Q, u = u_e + eps U about the steady motion (every coordinate 0 but the pitch, at
+its upright value; the forward speed v with the wheels rolling) and keep first order terms of
 
     T(q)^T (mass_matrix(q) u' - forcing(q, u)) = 0,    A(q) u = 0,    h(q) = 0,
 
 where T = [I; -A_dep^-1 A_ind] spans the null space of A. Only A at the operating point is
-inverted (a sparse 5 x 5 matrix in the parameters); dT/dq follows from A T = 0. The yaw
-perturbation Q3 and the rear wheel speed perturbation drop out of the roll and steer rows (a
-check, asserted), and the rear wheel row reduces to I u6' = T6 (speed constant to first order).
+inverted (a sparse 5 x 5 matrix in the parameters); dT/dq follows from A T = 0. The position,
+yaw and wheel-angle perturbations and the rear wheel speed perturbation must drop out of the
+rows of the declared coordinates (checked, exactly), and the rear wheel row reduces to
+I u6' = T6 (speed constant to first order).
+
+Simplification is exact (derive.identities.canonical: rational functions of the parameters with
+sin, cos of the upright pitch ``lam`` reduced modulo sin^2 + cos^2 = 1), so every structural zero
+of the matrices is a proven zero.
 """
+
+import importlib
 
 import sympy as sp
 
-from .models import whipple
-from .models import whipple as par   # the parameter symbols, as par.BY_NAME
 from .identities import canonical, S, Co
 from .progress import step
 
+#: The module whose linearization :func:`cached` returns by default.
+DEFAULT = "derive.models.whipple"
 
-def _back(expr):
-    return expr.xreplace({S: sp.sin(par.BY_NAME["lam"]), Co: sp.cos(par.BY_NAME["lam"])})
+
+#: The speed symbol of every model module (``v``, real).
+_V = sp.Symbol("v", real=True)
 
 
-def linearize(model=None):
-    """Return dict with 'M', 'C1', 'K0', 'K2' (2x2 sympy Matrices) and 'B' (torque map)."""
+def _back(expr, lam):
+    return expr.xreplace({S: sp.sin(lam), Co: sp.cos(lam)})
+
+
+def _simplified(expr, lam):
+    return _back(canonical(expr), lam)
+
+
+def linearize(model=None, module=None):
+    """Return dict with 'M', 'C0', 'C1', 'K0', 'K2' (n x n SymPy matrices), 'B' (the declared
+    inputs' map) and 'rear_wheel_inertia' of a model module (default: the Whipple model)."""
+    module = importlib.import_module(DEFAULT) if module is None else module
+    decl = module.LINEARIZATION
     if model is None:
-        with step("Kane's equations of the Whipple bicycle"):
-            model = whipple.model()
-    P = par.BY_NAME
-    lam, rR, rF, g = P["lam"], P["rR"], P["rF"], P["g"]
-    v = par.v
+        with step(f"Kane's equations: {module.MODEL.name}"):
+            model = module.model()
+    P = module.BY_NAME
+    lam = decl["pitch_value"]
+    v = module.v
     q, u = model.q, model.u
-    T4, T6, T7 = model.torques
-    ind, dep = list(whipple.INDEPENDENT), list(whipple.DEPENDENT)
+    nq = len(q)
+    ind, dep = list(module.INDEPENDENT), list(module.DEPENDENT)
+    n_c = len(dep)
+    torques = list(model.torques)
+    inputs = [t for t in torques if t.name in decl["inputs"]]
+    assert [t.name for t in inputs] == list(decl["inputs"]), "inputs must follow the torques"
+    pitch = decl["pitch"]
 
     q_e = {qi: 0 for qi in q}
-    q_e[q[4]] = lam
+    q_e[q[pitch]] = lam
     u_e = {ui: 0 for ui in u}
-    u_e.update({u[0]: v, u[5]: -v / rR, u[7]: -v / rF})
-    torques0 = {T4: 0, T6: 0, T7: 0}
+    u_e.update({u[k]: value for k, value in decl["speeds"].items()})
+    torques0 = {t: 0 for t in torques}
     op = {**q_e, **u_e}
 
     with step("operating point: constraints"):
         h = model.holonomic
-        assert sp.simplify(h.xreplace(q_e)) == 0, "upright configuration violates h(q) = 0"
+        if not is_zero(h.xreplace(q_e)):
+            # the upright pitch is a derived quantity (the model's DERIVED); its closed form is
+            # checked against h = 0 by the tests
+            assert lam in getattr(module, "DERIVED", {}), "upright configuration violates h(q) = 0"
         A = model.constraint_matrix
-        resid = sp.simplify(A.xreplace(q_e) * sp.Matrix([u_e[ui] for ui in u]))
-        assert resid == sp.zeros(5, 1), "steady motion violates the rolling constraints"
+        resid = (A.xreplace(q_e) * sp.Matrix([u_e[ui] for ui in u])).applyfunc(is_zero)
+        assert all(resid), "steady motion violates the rolling constraints"
         A_e = A.xreplace(q_e).applyfunc(lambda e: sp.trigsimp(e))
-        A_dep = A_e.extract(list(range(5)), dep)
-        A_ind = A_e.extract(list(range(5)), ind)
+        A_dep = A_e.extract(list(range(n_c)), dep)
+        A_ind = A_e.extract(list(range(n_c)), ind)
         A_dep_inv = A_dep.inv().applyfunc(sp.simplify)
-        T_e = sp.zeros(8, 3)
+        T_e = sp.zeros(nq, len(ind))
         for j, i in enumerate(ind):
             T_e[i, j] = 1
         T_dep = (-A_dep_inv * A_ind).applyfunc(sp.simplify)
@@ -70,20 +100,20 @@ def linearize(model=None):
         M_e = model.mass_matrix.xreplace(q_e)
         forcing = model.forcing
         F_e = forcing.xreplace(op).xreplace(torques0)
-        F_q = forcing.jacobian(q).xreplace(op).xreplace(torques0)
-        F_u = forcing.jacobian(u).xreplace(op).xreplace(torques0)
-        F_T = forcing.jacobian([T4, T6, T7]).xreplace(op)
+        F_q = jacobian_at(forcing, q, {**op, **torques0})
+        F_u = jacobian_at(forcing, u, {**op, **torques0})
+        F_T = forcing.jacobian(torques).xreplace(op)
 
     with step("first-order constrained equations"):
-        Qs = sp.symbols("Q1:9")
-        Ui = sp.Matrix(sp.symbols("U4 U6 U7"))
-        Udi = sp.Matrix(sp.symbols("Ud4 Ud6 Ud7"))
-        Tq = sp.Matrix([T4, T6, T7])
+        Qs = sp.symbols(f"Q1:{nq + 1}")
+        Ui = sp.Matrix(sp.symbols(" ".join(f"U{i + 1}" for i in ind)))
+        Udi = sp.Matrix(sp.symbols(" ".join(f"Ud{i + 1}" for i in ind)))
+        Tq = sp.Matrix(torques)
         Q = sp.Matrix(Qs)
-        # holonomic constraint to first order fixes Q5
-        Q[4] = -sum(h_q[k] * Qs[k] for k in range(8) if k != 4) / h_q[4]
-        U = sp.zeros(8, 1)
-        Ud = sp.zeros(8, 1)
+        # the holonomic constraint to first order fixes the pitch perturbation
+        Q[pitch] = -sum(h_q[k] * Qs[k] for k in range(nq) if k != pitch) / h_q[pitch]
+        U = sp.zeros(nq, 1)
+        Ud = sp.zeros(nq, 1)
         for j, i in enumerate(ind):
             U[i], Ud[i] = Ui[j], Udi[j]
         U_dep = -A_dep_inv * (A_ind * Ui + G * Q)
@@ -92,12 +122,12 @@ def linearize(model=None):
         Ud_dep = -A_dep_inv * (A_ind * Udi + G * U)   # d/dt of the linear constraint, Q' = U
         for r, i in enumerate(dep):
             Ud[i] = Ud_dep[r]
-        dT_F = sp.zeros(3, 1)
-        for k in range(8):
+        dT_F = sp.zeros(len(ind), 1)
+        for k in range(nq):
             dA = A.diff(q[k]).xreplace(q_e)
             if dA.is_zero_matrix:
                 continue
-            dT = sp.zeros(8, 3)
+            dT = sp.zeros(nq, len(ind))
             dT_dep = -A_dep_inv * dA * T_e
             for r, i in enumerate(dep):
                 dT[i, :] = dT_dep[r, :]
@@ -105,44 +135,85 @@ def linearize(model=None):
         residual = T_e.T * (M_e * Ud - F_q * Q - F_u * U - F_T * Tq) - dT_F
 
     with step("coefficient matrices"):
-        roll, steer = 0, 2   # rows of the independent speeds u4, u6, u7
-        coords = [Qs[3], Qs[6]]
-        rates = [Ui[0], Ui[2]]
-        accels = [Udi[0], Udi[2]]
-        forces = [T4, T7]
-        rows = [roll, steer]
+        coordinates = list(decl["coordinates"])
+        rows = [ind.index(c) for c in coordinates]   # rows of the coordinates' speeds
+        coords = [Qs[c] for c in coordinates]
+        rates = [Ui[r] for r in rows]
+        accels = [Udi[r] for r in rows]
+        n = len(coordinates)
+        wheel = [r for r in range(len(ind)) if r not in rows]
 
-        def block(variables):
-            return sp.Matrix(2, 2, lambda r, j: residual[rows[r]].diff(variables[j]))
+        def block(variables, rows_=rows):
+            return sp.Matrix(len(rows_), len(variables),
+                             lambda r, j: residual[rows_[r]].diff(variables[j]))
 
-        # what must drop out of the roll and steer rows
+        # what must drop out of the coordinates' rows
+        others = ([Qs[k] for k in range(nq) if k not in coordinates and k != pitch]
+                  + [Ui[r] for r in wheel] + [Udi[r] for r in wheel]
+                  + [t for t in torques if t not in inputs])
         for r in rows:
-            for var in (Qs[0], Qs[1], Qs[2], Qs[5], Qs[7], Ui[1], Udi[1], T6):
+            for var in others:
                 assert is_zero(residual[r].diff(var)), f"row {r} depends on {var}"
-        Mlin = block(accels)
-        Clin = block(rates)
-        Klin = block(coords)
-        Blin = -block(forces)
         out = {}
-        for name, mat in (("M", Mlin), ("Cv", Clin), ("K", Klin), ("B", Blin)):
-            out[name] = mat.applyfunc(lambda e: _back(canonical(e)))
+        for name, mat in (("M", block(accels)), ("B", -block(inputs))):
+            out[name] = mat.applyfunc(lambda e: _simplified(e, lam))
+        # the speed-dependent blocks stay in canonical form (S, Co) for the split below
+        damping = block(rates).applyfunc(canonical)
+        stiffness = block(coords).applyfunc(canonical)
 
-    with step("split into C1, K0, K2"):
-        C1 = out["Cv"].applyfunc(lambda e: sp.cancel(e / v))
-        assert not any(e.has(v) for e in C1), "C is not linear in v"
-        K = out["K"].applyfunc(sp.expand)
-        K0 = K.applyfunc(lambda e: sp.cancel(e.coeff(v, 0) / g))
-        K2 = K.applyfunc(lambda e: e.coeff(v, 2))
-        assert (K - g * K0 - v**2 * K2).applyfunc(sp.expand).is_zero_matrix
-        assert not any(e.has(g) or e.has(v) for e in list(K0) + list(K2))
+    with step("split into C0, C1, K0, K2"):
+        gravity = decl["gravity"]
+        g = P[gravity] if gravity else sp.Integer(1)
+        C = _by_speed_power(damping, lam)
+        assert set(C) <= {0, 1}, "C is not affine in v"
+        K = _by_speed_power(stiffness, lam, divide={0: g})
+        assert set(K) <= {0, 2}, "K is not g K0 + v^2 K2"
+        zero = sp.zeros(n, n)
+        C0, C1 = C.get(0, zero), C.get(1, zero)
+        K0, K2 = K.get(0, zero), K.get(2, zero)
+        assert not any(e.has(v) for e in list(C0) + list(C1) + list(K0) + list(K2))
+        if gravity:
+            assert not any(e.has(g) for e in list(K0) + list(K2))
         result = {
-            "M": out["M"], "C1": C1.applyfunc(lambda e: _back(canonical(e))),
-            "K0": K0.applyfunc(lambda e: _back(canonical(e))),
-            "K2": K2.applyfunc(lambda e: _back(canonical(e))),
+            "M": out["M"], "C0": C0, "C1": C1, "K0": K0, "K2": K2,
             "B": out["B"],
-            "rear_wheel_inertia": sp.simplify(residual[1].diff(Udi[1])),
+            "rear_wheel_inertia": sp.simplify(residual[wheel[0]].diff(Udi[wheel[0]])),
         }
     return result
+
+
+def _by_speed_power(matrix, lam, divide=None):
+    """{k: the matrix of the coefficients of v^k} of a matrix of canonical forms
+    (derive.identities.canonical: a reduced numerator over a reduced denominator free of v),
+    each coefficient (divided by ``divide[k]`` when given) in canonical form: the coefficient of
+    v^k of a reduced numerator is reduced, so canonical(c_k / den) = cancel(c_k / den) exactly,
+    with no second reduction. Entries back in sin(lam), cos(lam)."""
+    out = {}
+    rows, cols = matrix.shape
+    for i in range(rows):
+        for j in range(cols):
+            num, den = sp.fraction(matrix[i, j])
+            assert not den.has(_V), "a denominator depends on the speed"
+            if num == 0:
+                continue
+            for key, c_k in sp.collect(sp.expand(num), _V, evaluate=False).items():
+                k = 0 if key == 1 else int(key.as_base_exp()[1])
+                assert key == 1 or key.as_base_exp()[0] == _V, f"{key} is not a power of v"
+                value = sp.cancel(c_k / (den * (divide or {}).get(k, 1)))
+                out.setdefault(k, sp.zeros(rows, cols))[i, j] = _back(value, lam)
+    return out
+
+
+def jacobian_at(exprs, variables, point):
+    """d exprs / d variables at ``point`` (a dict giving every variable and every other symbol
+    to fix): column k differentiates exprs with all but variable k already at the point, so the
+    expressions are small before they are differentiated (the same partial derivatives as
+    ``exprs.jacobian(variables).xreplace(point)``)."""
+    columns = []
+    for x in variables:
+        rest = {k: val for k, val in point.items() if k != x}
+        columns.append(exprs.xreplace(rest).diff(x).xreplace({x: point[x]}))
+    return sp.Matrix.hstack(*columns)
 
 
 def is_zero(expr):
@@ -156,8 +227,10 @@ def is_zero(expr):
 _CACHE = {}
 
 
-def cached():
-    """:func:`linearize` computed once per process (derive targets and claims share it)."""
-    if "result" not in _CACHE:
-        _CACHE["result"] = linearize()
-    return _CACHE["result"]
+def cached(module_name=DEFAULT):
+    """:func:`linearize` of a model module computed once per process (derive targets and claims
+    share it)."""
+    key = "result" if module_name == DEFAULT else module_name
+    if key not in _CACHE:
+        _CACHE[key] = linearize(module=importlib.import_module(module_name))
+    return _CACHE[key]

@@ -63,6 +63,7 @@ def print_function(fn, backend, inputs=None, outputs=None):
         raise ValueError(backend)
     unary = _UNARY_C if backend == "c" else _UNARY_NP
     pw = "pow({a}, {b})" if backend == "c" else "np.power({a}, {b})"
+    atan2 = "atan2({a}, {b})" if backend == "c" else "np.arctan2({a}, {b})"
     n_in, n_out = fn.n_in(), fn.n_out()
     inputs = inputs or [f"in{i}[{{k}}]" for i in range(n_in)]
     outputs = outputs or [f"out{i}[{{k}}]" for i in range(n_out)]
@@ -87,6 +88,8 @@ def print_function(fn, backend, inputs=None, outputs=None):
             lines.append(f"w{i_out[0]} = " + _BINARY[op].format(a=f"w{i_in[0]}", b=f"w{i_in[1]}"))
         elif op in _POW:
             lines.append(f"w{i_out[0]} = " + pw.format(a=f"w{i_in[0]}", b=f"w{i_in[1]}"))
+        elif op == ca.OP_ATAN2:
+            lines.append(f"w{i_out[0]} = " + atan2.format(a=f"w{i_in[0]}", b=f"w{i_in[1]}"))
         elif op in unary:
             lines.append(f"w{i_out[0]} = " + unary[op].format(a=f"w{i_in[0]}"))
         else:

@@ -70,6 +70,8 @@ class SXTranslator:
                     return 1 / ca.constpow(b, -n)
                 return ca.constpow(b, n)
             return ca.power(b, self(ex))
+        if isinstance(e, sp.atan2):
+            return ca.atan2(self(e.args[0]), self(e.args[1]))
         for fn, cafn in self._UNARY.items():
             if isinstance(e, fn):
                 return cafn(self(e.args[0]))

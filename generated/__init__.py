@@ -11,4 +11,7 @@ kernels (``from bikegen import whipple``). Installed as ``bikegen.generated``.
   ``whipple`` (linear analysis),
   ``whipple_nonlinear`` (nonlinear analysis),
   ``whipple_sensitivity`` (sensitivity analysis).
+- The Whipple bicycle with a leaning rider (``whipple_rider_lean.spec.json``):
+  ``whipple_rider_lean`` (linear analysis),
+  ``whipple_rider_lean_nonlinear`` (nonlinear analysis).
 """

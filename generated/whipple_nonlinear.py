@@ -4952,3 +4952,11 @@ def energy(q, u, p):
     return (E,)
 
 
+def pitch_start(p):
+    """the pitch where Newton's method on h = 0 starts (rad): the upright pitch (numpy; elementwise over arrays)."""
+    pitch = [0.0] * 1
+    w0 = p[2]
+    pitch[0] = w0
+    return (pitch,)
+
+

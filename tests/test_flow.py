@@ -91,7 +91,7 @@ def test_c_headers_declare_the_spec_entry_points_and_error_codes(model, analysis
     text = _header_text(header)
     prefix = spec["prefix"]
     codes = {int(code): name for name, code in
-             re.findall(r"#define BG_(?:[A-Z]+_)?ERR_([A-Z_]+) (\d+)", text)}
+             re.findall(r"#define BG_(?:[A-Z0-9_]+?_)?ERR_([A-Z_]+) (\d+)", text)}
     assert codes == {int(k): e["name"] for k, e in spec["errors"].items()}
     for name, types in spec["entry_points"].items():
         m = re.search(rf"\bint {prefix}_{name}\(([^)]*)\)", text)

@@ -132,8 +132,9 @@ def _toy_model():
 
 def test_a_three_dof_model_runs_through_the_generic_runtime(tmp_path, monkeypatch):
     """A 3-DOF model goes derive -> generated -> bikegen with no model-specific code: the
-    linear analysis renders its numpy kernels (no C kernels for n != 2) and its spec, and
-    bikegen.linear.LinearModel bound to them gives eigenvalues equal to those of its own state
+    linear analysis renders its numpy kernels, its n-DOF C kernels (compiled and checked for the
+    leaning rider in tests/test_rider_lean.py; not built for this toy) and its spec, and
+    bikegen.linear.LinearModel bound to the numpy kernels gives eigenvalues equal to those of its own state
     matrix (1e-9 relative), Lienard-Chipart verdicts equal to the eigenvalues' signs away from
     the boundaries, and boundary speeds where an eigenvalue is on the imaginary axis."""
     import importlib.util
@@ -143,7 +144,7 @@ def test_a_three_dof_model_runs_through_the_generic_runtime(tmp_path, monkeypatc
     from derive.codegen import TEMPLATES
     module, lin = _toy_model()
     out = analysis.derive(module)
-    assert set(out.files) == {"toy3.py"}
+    assert set(out.files) == {"toy3.py", "c/bikegen_toy3.h", "c/bikegen_toy3.c"}
     template, context = out.files["toy3.py"]
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(TEMPLATES)),
                              undefined=jinja2.StrictUndefined, keep_trailing_newline=True)

@@ -1,13 +1,16 @@
-"""Analysis ``linear``: the linearized model M q'' + v C1 q' + (g K0 + v^2 K2) q = f about the
-model's reference motion, its characteristic polynomial, stability and boundaries.
+"""Analysis ``linear``: the linearized model M q'' + (C0 + v C1) q' + (g K0 + v^2 K2) q = f about
+the model's reference motion (C0 = 0 but for speed-independent damping), its characteristic
+polynomial, stability and boundaries.
 
-The model module supplies ``linearized()`` (dict of the n x n SymPy matrices 'M', 'C1', 'K0',
-'K2' in the model's parameter ``SYMBOLS``; q = the declared coordinates). Two CasADi functions of
-the parameters are printed, to C99 and to numpy: ``canonical`` (M, C1, K0, K2, row-major) and
-``coefficients`` (the per-design coefficient table of ``derive.charpoly``: a0 b1 c0 c2 d1 d3 e0
-e2 of the characteristic polynomial and r0 r2 r4 of its Hurwitz determinant Delta3 / v^2, built
-on the SX matrices so the polynomial shares their subexpressions). Pozza (2009), ch. 3 and
-App. B; Meijaard et al. (2007), eq. (2.1).
+The model module supplies ``linearized()`` (dict of the n x n SymPy matrices 'M', 'C0', 'C1',
+'K0', 'K2' in the model's parameter ``SYMBOLS`` and derived quantities ``DERIVED``; q = the
+declared coordinates). Two CasADi functions of the parameters are printed, to C99 and to numpy:
+``canonical`` (M, C1, K0, K2, row-major; C0 after M when it is not zero) and ``coefficients``
+(the per-design table: for two degrees of freedom with det K2 = 0 that of ``derive.charpoly``,
+a0 b1 c0 c2 d1 d3 e0 e2 of the characteristic polynomial and r0 r2 r4 of its Hurwitz
+determinant Delta3 / v^2; otherwise the n-DOF table of ``derive.analyses.stability``), built on
+the SX matrices so the polynomial shares their subexpressions. Pozza (2009), ch. 3 and App. B;
+Meijaard et al. (2007), eq. (2.1).
 """
 
 import casadi as ca
@@ -46,19 +49,37 @@ ENTRY_POINTS = {
     "boundaries": ["i64", "ptr", "ptr", "ptr"],
 }
 
-_DOCS = {
-    "canonical": "M, C1, K0, K2 (row-major n x n each) of one design, derive.linearize",
-    "coefficients": "the per-design coefficient table of one design (the spec's coefficients)",
-}
+def _docs(names):
+    return {
+        "canonical": f"{', '.join(names)} (row-major n x n each) of one design, derive.linearize",
+        "coefficients": "the per-design coefficient table of one design (the spec's coefficients)",
+    }
 
 
 def sources(module):
     return [source_of(module), "derive/linearize.py", "derive/charpoly.py"]
 
 
+def matrix_names(lin):
+    """The canonical matrices of a linearization, in kernel order: M, C1, K0, K2, with C0 (the
+    speed-independent damping) after M when it is not zero."""
+    damped = "C0" in lin and not lin["C0"].is_zero_matrix
+    return ("M", "C0", "C1", "K0", "K2") if damped else ("M", "C1", "K0", "K2")
+
+
 def _matrix_exprs(lin, n):
-    return [lin[name][i, j] for name in ("M", "C1", "K0", "K2") for i in range(n)
-            for j in range(n)]
+    return [lin[name][i, j] for name in matrix_names(lin) for i in range(n) for j in range(n)]
+
+
+def translator(module, p):
+    """SymPy -> SX of a model's parameter symbols (SX entries of ``p``) and of its derived
+    quantities (``module.DERIVED``: symbol -> expression in the parameters)."""
+    syms = list(module.SYMBOLS)
+    base = sx.SXTranslator(syms, [p[k] for k in range(len(syms))])
+    derived = getattr(module, "DERIVED", {})
+    extra = sorted(derived, key=lambda sym: sym.name)
+    return sx.SXTranslator(syms + extra,
+                           [p[k] for k in range(len(syms))] + [base(derived[d]) for d in extra])
 
 
 def functions(module, lin, table=None):
@@ -70,13 +91,16 @@ def functions(module, lin, table=None):
     caller has it already."""
     syms = module.SYMBOLS
     n = lin["M"].shape[0]
-    canonical = sx.function("canonical", [syms], [_matrix_exprs(lin, n)], ["p"], ["canonical"])
     p = ca.SX.sym("p", len(syms))
-    tr = sx.SXTranslator(syms, [p[k] for k in range(len(syms))])
+    tr = translator(module, p)
+    names = matrix_names(lin)
+    canonical = ca.Function("canonical", [p], [ca.densify(ca.vertcat(
+        *[tr(e) for e in _matrix_exprs(lin, n)]))], ["p"], ["canonical"])
     mats = {name: ca.vertcat(*[ca.horzcat(*[tr(lin[name][i, j]) for j in range(n)])
                                for i in range(n)])
-            for name in ("M", "C1", "K0", "K2")}
-    g = p[module.MODEL.names.index(module.MODEL.analyses["linear"].get("gravity", "g"))]
+            for name in names}
+    gravity = module.MODEL.analyses["linear"].get("gravity", "g")
+    g = p[module.MODEL.names.index(gravity)] if gravity else ca.SX(1.0)
     layout, columns = table or stability_layout(lin)
     if closed_form(layout):
         speed = charpoly.speed_coefficients(mats["M"], mats["C1"], mats["K0"], mats["K2"], g=g)
@@ -93,8 +117,8 @@ def functions(module, lin, table=None):
 def _generic_columns(mats, g, columns, n):
     """SX of the n-DOF table's columns: the layout's terms in the placeholder entries
     (``<matrix>_<i>_<j>``) and gravity, then the Hurwitz terms in the coefficient symbols."""
-    names = [f"{m}_{i}_{j}" for m in ("M", "C1", "K0", "K2") for i in range(n) for j in range(n)]
-    entries = [mats[m][i, j] for m in ("M", "C1", "K0", "K2") for i in range(n) for j in range(n)]
+    names = [f"{m}_{i}_{j}" for m in mats for i in range(n) for j in range(n)]
+    entries = [mats[m][i, j] for m in mats for i in range(n) for j in range(n)]
     symbols = [sp.Symbol(k) for k in names] + [sp.Symbol("gravity")]
     tr = sx.SXTranslator(symbols, entries + [g])
     out, by_name = [], {}
@@ -132,11 +156,13 @@ def stability_layout(lin):
     exactly, D3_0, D3_2, D3_4 = r0, r2, r4 (checked here, symbolically), and
     :func:`closed_form` is true."""
     n = lin["M"].shape[0]
-    mats = [sp.Matrix(n, n, lambda i, j, name=name: 0 if lin[name][i, j] == 0
-                      else sp.Symbol(f"{name}_{i}_{j}"))
-            for name in ("M", "C1", "K0", "K2")]
+    names = matrix_names(lin)
+    mats = {name: sp.Matrix(n, n, lambda i, j, name=name: 0 if lin[name][i, j] == 0
+                            else sp.Symbol(f"{name}_{i}_{j}"))
+            for name in names}
     g, v, s = sp.symbols("gravity speed laplace")
-    layout = nd.charpoly_layout(*mats, g, v, s)
+    layout = nd.charpoly_layout(mats["M"], mats["C1"], mats["K0"], mats["K2"], g, v, s,
+                                C0=mats.get("C0"))
     conditions = nd.lienard_chipart_conditions(layout, 2 * n)
     spec, columns = nd.table_spec(layout, conditions, 2 * n)
     if closed_form(spec):
@@ -147,6 +173,46 @@ def stability_layout(lin):
         for name, expr in zip(closed.values(), r):
             assert sp.expand(exprs[name] - expr) == 0, f"{name} differs from derive.charpoly"
     return spec, columns
+
+
+def _c_horner(columns, var):
+    """C expression of sum_p c[column_p] var^p ({power: column}) in Horner's order."""
+    if not columns:
+        return "0.0"
+    top = max(columns)
+    expr = f"c[{columns[top]}]"
+    for power in range(top - 1, -1, -1):
+        expr = f"{var} * ({expr})" if power not in columns else f"c[{columns[power]}] + {var} * ({expr})"
+    return expr
+
+
+def _c_speed_power(expr, m):
+    """C expression of v^m (expr)."""
+    factors = ["v2"] * (m // 2) + ["v"] * (m % 2)
+    return " * ".join(factors + [f"({expr})"]) if factors else expr
+
+
+def c_table_expressions(layout):
+    """C expressions, in the table ``c`` and the speed ``v`` (``v2`` = v * v), of the
+    characteristic polynomial's a_0 .. a_N and of each Lienard-Chipart condition being > 0,
+    Horner in v^2 with parity (a_i = v^(i mod 2) P_i(v^2)), else in v: what the n-DOF C kernels
+    evaluate (the numpy runtime evaluates the same layout in bikegen.stability)."""
+    parity = layout.get("parity", True)
+    var = "v2" if parity else "v"
+    columns = [{} for _ in range(layout["degree"] + 1)]
+    for c in layout["coefficients"]:
+        power = (c["j"] - c["i"] % 2) // 2 if parity else c["j"]
+        columns[c["i"]][power] = c["column"]
+    polynomial = []
+    for i, cols in enumerate(columns):
+        expr = _c_horner(cols, var)
+        polynomial.append(f"v * ({expr})" if parity and i % 2 else expr)
+    conditions = []
+    for cond in layout["conditions"]:
+        step = 2 if parity else 1
+        cols = {t["power"] // step: t["column"] for t in cond["terms"]}
+        conditions.append(f"{_c_speed_power(_c_horner(cols, var), cond['shift'])} > 0.0")
+    return polynomial, conditions
 
 
 def derive(module):
@@ -163,7 +229,7 @@ def derive(module):
     common = dict(
         base=base,
         errors=[list(e) for e in ERRORS],
-        n_parameters=len(model.names), n_canonical=4 * n * n,
+        n_parameters=len(model.names), n_canonical=len(matrix_names(lin)) * n * n,
         n_coefficients=len(charpoly.COEFFICIENTS),
         coefficient_names=" ".join(charpoly.COEFFICIENTS),
         parameter_lines=parameter_lines(model),
@@ -181,22 +247,41 @@ def derive(module):
         "dof": n,
         # two degrees of freedom: closed-form C kernels (quartic roots, closed-form boundaries)
         "closed_form": closed,
+        "matrices": list(matrix_names(lin)),
         "coordinates": list(decl["coordinates"]),
         "inputs": list(decl["inputs"]),
         "units": dict(decl["units"]),
         "coefficients": list(charpoly.COEFFICIENTS) if closed else list(layout["columns"]),
-        "gravity": decl.get("gravity", "g"),
+        "gravity": decl.get("gravity", "g"),      # None: K0 is the whole stiffness at rest
         "stability": layout,
         "boundary_names": dict(decl["boundary_names"]),
         "warm_run": WARM_RUN,
         "kernels": kernel_layout(fns),
-        "entry_points": ENTRY_POINTS if closed else {},
+        "entry_points": (ENTRY_POINTS if closed else
+                         {k: sig for k, sig in ENTRY_POINTS.items() if k != "boundaries"}),
         "errors": error_table(ERRORS),
     }
+    docs = _docs(matrix_names(lin))
     files = {f"{base}.py": ("python/kernels.py.j2", kernels_context(
-        model, "linear", fns, _DOCS, __doc__))}
+        model, "linear", fns, docs, __doc__))}
+    programs = [program(f, "c", docs[f.name()]) for f in fns]
     if closed:                  # the C kernels are the closed-form 2-DOF ones
         files[f"c/bikegen_{base}.h"] = ("c/bikegen_whipple.h.j2", common)
         files[f"c/bikegen_{base}.c"] = ("c/bikegen_whipple.c.j2", dict(
-            common, programs=[program(f, "c", _DOCS[f.name()]) for f in fns]))
+            common, programs=programs))
+    else:                       # the n-DOF kernels: the layout's table, degree-N roots
+        polynomial, conditions = c_table_expressions(layout)
+        names = list(layout["columns"])
+        nd_context = dict(
+            common, programs=programs, title=model.title, dof=n, degree=2 * n,
+            coordinates=list(decl["coordinates"]), matrices=list(matrix_names(lin)),
+            damping="(C0 + v C1)" if "C0" in matrix_names(lin) else "v C1",
+            stiffness=("(g K0 + v^2 K2)" if decl.get("gravity", "g") else "(K0 + v^2 K2)"),
+            n_coefficients=len(names), a0=layout["coefficients"][0]["column"],
+            coefficient_lines=[" ".join(names[k:k + 12]) for k in range(0, len(names), 12)],
+            condition_lines=[f"{c['name']} = v^{c['shift']} ({' + '.join(t['name'] + (' v^' + str(t['power']) if t['power'] else '') for t in c['terms'])}) > 0" for c in layout["conditions"]],
+            variable="v^2" if layout.get("parity", True) else "v",
+            polynomial=polynomial, conditions=conditions)
+        files[f"c/bikegen_{base}.h"] = ("c/bikegen_linear.h.j2", nd_context)
+        files[f"c/bikegen_{base}.c"] = ("c/bikegen_linear.c.j2", nd_context)
     return Output(files=files, spec=spec, sources=sources(module))

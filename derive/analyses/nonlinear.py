@@ -67,6 +67,7 @@ _DOCS = {
     "eom": "M(q) (row-major), F(q, u, T) of M u' = F, and (dA/dt) u",
     "holonomic": "h(q) (front contact height along A.z, m) and dh/dq5 (m/rad)",
     "energy": "kinetic and potential energy (J)",
+    "pitch_start": "the pitch where Newton's method on h = 0 starts (rad): the upright pitch",
 }
 
 
@@ -91,7 +92,11 @@ def functions(module, kane=None):
     sources_ = list(qs) + list(us) + list(module.SYMBOLS) + list(kane.torques)
     targets = ([q[k] for k in range(nq)] + [u[k] for k in range(nu)]
                + [p[k] for k in range(args["p"])] + [T[k] for k in range(nT)])
-    tr = sx.SXTranslator(sources_, targets)
+    # derived quantities of the parameters (e.g. an upright pitch in closed form)
+    base = sx.SXTranslator(list(module.SYMBOLS), [p[k] for k in range(args["p"])])
+    derived = getattr(module, "DERIVED", {})
+    extra = sorted(derived, key=lambda d: d.name)
+    tr = sx.SXTranslator(sources_ + extra, targets + [base(derived[d]) for d in extra])
 
     def rows(mat):
         mat = mat.xreplace(plain)
@@ -123,41 +128,51 @@ def functions(module, kane=None):
             fn("holonomic", "qp", [ca.vertcat(h, dh)], ["h"]),
             fn("energy", "qup", [ca.vertcat(kinetic, potential)], ["E"]),
         ]
-    return fns
+        start = decl["pitch_start"]
+        start = module.BY_NAME[start] if isinstance(start, str) else start
+        start_fn = fn("pitch_start", "p", [tr(start)], ["pitch"])
+    return fns, start_fn
 
 
 def derive(module):
     model = module.MODEL
     decl = model.analyses["nonlinear"]
-    fns = functions(module)
+    fns, start_fn = functions(module)
     sizes = {fn.name(): fn.n_instructions() for fn in fns}
     base = model.output_name("nonlinear")
+    prefix = decl.get("prefix", f"bg_{base}")
     common = dict(
+        base=base, prefix=prefix, PREFIX=prefix.upper(), title=model.title,
+        model_lines=list(decl["header"]),
+        u_ind_names=", ".join(decl["u"][k] for k in decl["independent"]),
+        u_dep_names=", ".join(decl["u"][k] for k in decl["dependent"]),
+        torque_names=", ".join(decl["torques"]),
         errors=[list(e) for e in ERRORS],
         n_parameters=len(model.names),
         independent=list(decl["independent"]), dependent=list(decl["dependent"]),
         n_q=len(decl["q"]), n_torques=len(decl["torques"]),
         n_constraints=decl["n_constraints"], coordinates=dict(decl["coordinates"]),
-        pitch_start=model.names.index(decl["pitch_start"]), pitch_start_name=decl["pitch_start"],
+        pitch_start_name=str(decl["pitch_start"]),
         sizes=sizes, parameter_lines=parameter_lines(model),
     )
     with step(f"print kernels: {base}"):
         c_progs = [program(f, "c", _DOCS[f.name()]) for f in fns]
-        numpy_context = kernels_context(model, "nonlinear", fns, _DOCS, __doc__)
+        start_prog = program(start_fn, "c", _DOCS["pitch_start"])
+        numpy_context = kernels_context(model, "nonlinear", fns + [start_fn], _DOCS, __doc__)
     spec = {
-        "prefix": "bg_wnl",
+        "prefix": prefix,
         "q": list(decl["q"]), "u": list(decl["u"]), "torques": list(decl["torques"]),
         "independent": list(decl["independent"]), "dependent": list(decl["dependent"]),
         "n_constraints": decl["n_constraints"],
-        "coordinates": dict(decl["coordinates"]), "pitch_start": decl["pitch_start"],
+        "coordinates": dict(decl["coordinates"]), "pitch_start": str(decl["pitch_start"]),
         "methods": METHODS,
-        "kernels": kernel_layout(fns),
+        "kernels": kernel_layout(fns + [start_fn]),
         "entry_points": ENTRY_POINTS,
         "errors": error_table(ERRORS, INPUT_CODES),
     }
     return Output(files={
         f"c/bikegen_{base}.h": ("c/bikegen_whipple_nonlinear.h.j2", common),
         f"c/bikegen_{base}.c": ("c/bikegen_whipple_nonlinear.c.j2",
-                                dict(common, programs=c_progs)),
+                                dict(common, programs=c_progs, start_program=start_prog)),
         f"{base}.py": ("python/kernels.py.j2", numpy_context),
     }, spec=spec, sources=sources(module))

@@ -72,24 +72,33 @@ def _sign(perm):
     return -1 if inversions % 2 else 1
 
 
-def charpoly_layout(M, C1, K0, K2, g, v, s, is_zero=_expand_is_zero):
-    """Nonzero coefficients c_{i,j} of det(M s^2 + v C1 s + g K0 + v^2 K2) (n x n SymPy matrices).
+def charpoly_layout(M, C1, K0, K2, g, v, s, is_zero=_expand_is_zero, C0=None):
+    """Nonzero coefficients c_{i,j} of det(M s^2 + v C1 s + g K0 + v^2 K2) (n x n SymPy matrices),
+    or of det(M s^2 + (C0 + v C1) s + g K0 + v^2 K2) with a speed-independent damping ``C0``.
 
     Returns Terms (name, i, j, expr), ordered by i then j, with name = LETTERS[i] + str(j) and
     expr = g^((i - j) / 2) times a sum of signed products of matrix entries (the Leibniz
     expansion, collected by the powers of s and v: each entry contributes one of its four parts
-    M, C1, K0, K2). Terms for which ``is_zero(expr)`` holds are left out; the default expands
+    M, C1, K0, K2). With ``C0`` (five parts) the weights no longer fix the powers of g, and j
+    takes every value 0..i: the expression then carries g inside (g times each K0 factor).
+    Terms for which ``is_zero(expr)`` holds are left out; the default expands
     (exact for polynomial entries; pass ``derive.identities.is_identity`` for entries with
     sin/cos of the steer axis tilt). ``v`` (speed) and ``s`` (Laplace variable) must not occur
     in the matrices or in ``g``: the coefficients are independent of both.
     """
-    for name, part in (("M", M), ("C1", C1), ("K0", K0), ("K2", K2), ("g", sp.Matrix([g]))):
+    named = [("M", M), ("C1", C1), ("K0", K0), ("K2", K2), ("g", sp.Matrix([g]))]
+    if C0 is not None:
+        named.append(("C0", C0))
+    for name, part in named:
         if any(e.has(v) or e.has(s) for e in part):
             raise ValueError(f"{name} depends on the speed or the Laplace variable")
     n = M.shape[0]
     N = 2 * n
     # (s power, v power, part) of each part of an entry
-    parts = ((2, 0, M), (1, 1, C1), (0, 0, K0), (0, 2, K2))
+    if C0 is None:
+        parts = ((2, 0, M), (1, 1, C1), (0, 0, K0), (0, 2, K2))
+    else:
+        parts = ((2, 0, M), (1, 0, C0), (1, 1, C1), (0, 0, g * K0), (0, 2, K2))
     products = defaultdict(list)
     for perm in itertools.permutations(range(n)):
         sign = _sign(perm)
@@ -101,12 +110,19 @@ def charpoly_layout(M, C1, K0, K2, g, v, s, is_zero=_expand_is_zero):
             products[(i, j)].append(sign * sp.Mul(*(e for _, _, e in combo)))
     terms = []
     for i in range(N + 1):
-        for j in range(i % 2, i + 1, 2):
+        for j in range(i % 2 if C0 is None else 0, i + 1, 2 if C0 is None else 1):
             body = sp.Add(*products.get((i, j), []))
             if body == 0 or is_zero(body):
                 continue
-            terms.append(Term(LETTERS[i] + str(j), i, j, g ** ((i - j) // 2) * body))
+            factor = g ** ((i - j) // 2) if C0 is None else 1
+            terms.append(Term(LETTERS[i] + str(j), i, j, factor * body))
     return terms
+
+
+def has_parity(layout):
+    """True when every term c_{i,j} has j = i mod 2 (no speed-independent damping): then a_i is
+    v^(i mod 2) times a polynomial in x = v^2, and so is every condition."""
+    return all((t.i - t.j) % 2 == 0 for t in layout)
 
 
 def coefficient_symbols(layout):
@@ -196,9 +212,9 @@ def table_spec(layout, conditions, N):
          "conditions": [{"kind": "coefficient" | "hurwitz", "name", "i" | "order", "shift",
                          "terms": [{"power", "name", "column"}, ...]}, ...],
          "divergence": name of the a_N condition, "oscillatory": name of Delta_{N-1},
-         "columns": [name, ...]}
+         "parity": has_parity(layout), "columns": [name, ...]}
 
-    A condition is v^shift sum_terms table[column] v^power (powers even).
+    A condition is v^shift sum_terms table[column] v^power (powers even when ``parity``).
     """
     sym = coefficient_symbols(layout)
     columns = [(t.name, t.expr) for t in layout]
@@ -223,5 +239,6 @@ def table_spec(layout, conditions, N):
                              for t in layout],
             "conditions": spec_conditions,
             **boundary_conditions(N),
+            "parity": has_parity(layout),
             "columns": [name for name, _ in columns]}
     return spec, columns

@@ -9,7 +9,7 @@ model: a module here, its name in :data:`MODELS`, tests (docs/adding-a-model.md)
 import importlib
 
 #: The registry, in generation order.
-MODELS = ("whipple", "plant")
+MODELS = ("whipple", "whipple_rider_lean", "plant")
 
 
 def load(name):

@@ -159,7 +159,26 @@ MODEL = ms.Model(
                       # constraint fixes (Newton from the parameter lam: upright, q5 = lam)
                       "coordinates": {"yaw": 2, "roll": 3, "pitch": 4, "rear_wheel": 5,
                                       "steer": 6},
-                      "pitch_start": "lam"},
+                      "pitch_start": "lam",
+                      # the C API's prefix (bg_<output name> by default)
+                      "prefix": "bg_wnl",
+                      # the model paragraph of the C header
+                      "header": [
+                          "Model: derive/models/whipple.py (Kane's method; Meijaard et al. 2007, "
+                          "Sec. 2) in the",
+                          "coordinates of Moore (2012), Sec. 2.3: q1, q2 rear contact position "
+                          "(m, inertial N.x, N.y),",
+                          "q3 yaw, q4 roll, q5 pitch, q6 rear wheel angle, q7 steer, q8 front "
+                          "wheel angle (rad);",
+                          "speeds u_i = dq_i/dt. Independent speeds u4 (roll rate), u6 (rear "
+                          "wheel rate), u7 (steer",
+                          "rate); dependent u1, u2, u3, u5, u8 from the five velocity constraints "
+                          "A(q) u = 0. Forward",
+                          "motion has u6 < 0 (u6 = -v/rR upright); upright, q5 = lam. Torques "
+                          "(N m): T4 roll (on the",
+                          "rear frame), T6 rear wheel (reacted by the rear frame), T7 steer "
+                          "(reacted by the rear frame).",
+                      ]},
         "sensitivity": {},
     },
 )
@@ -171,6 +190,19 @@ def linearized():
     process."""
     from .. import linearize
     return linearize.cached()
+
+
+#: The linearization's operating point and variables (derive.linearize): the coordinates (q4
+#: roll, q7 steer), the pitch q5 and its upright value lam, the steady speeds u1 = v,
+#: u6 = -v/rR, u8 = -v/rF, the inputs, the parameter that is g.
+LINEARIZATION = {
+    "coordinates": (3, 6),
+    "pitch": 4,
+    "pitch_value": BY_NAME["lam"],
+    "speeds": {0: v, 5: -v / BY_NAME["rR"], 7: -v / BY_NAME["rF"]},
+    "inputs": ("T4", "T7"),
+    "gravity": "g",
+}
 
 
 @dataclasses.dataclass

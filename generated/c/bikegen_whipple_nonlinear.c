@@ -4958,6 +4958,14 @@ static void bg_wnl_energy_kernel(
     out0[1] = w62;
 }
 
+/* the pitch where Newton's method on h = 0 starts (rad): the upright pitch (2 instructions) */
+static void bg_wnl_pitch_start_kernel(const double *restrict in0, double *restrict out0)
+{
+    double w0;
+    w0 = in0[2];
+    out0[0] = w0;
+}
+
 /* ---- single-point building blocks ---------------------------------------------------------- */
 
 /* Sizes (the header's) and the coordinate the holonomic constraint fixes, from the spec. */
@@ -4967,8 +4975,8 @@ static void bg_wnl_energy_kernel(
 #define NC BG_WNL_N_CONSTRAINTS
 #define PITCH 4
 
-/* Columns of A (and entries of u) of the independent speeds u4, u6, u7 and the dependent ones
-   u1, u2, u3, u5, u8 (0-based). */
+/* Columns of A (and entries of u) of the independent speeds u4, u6, u7 and the dependent
+   ones u1, u2, u3, u5, u8 (0-based). */
 static const int bg_wnl_ind[BG_WNL_N_IND] = { 3, 5, 6 };
 static const int bg_wnl_dep[BG_WNL_N_CONSTRAINTS] = { 0, 1, 2, 4, 7 };
 
@@ -4990,7 +4998,7 @@ static int bg_wnl_point(const double *q, const double *u_ind, const double *p,
     return BG_WNL_OK;
 }
 
-/* h(q) and dh/dq5 at the pitch x = q[4] (a bg_scalar_fn; ctx: the q and p of one point). */
+/* h(q) and its pitch derivative at the pitch x = q[PITCH] (a bg_scalar_fn; ctx: the q and p of one point). */
 typedef struct {
     double *q;
     const double *p;
@@ -5003,7 +5011,7 @@ static void bg_wnl_holonomic_pitch(void *ctx, double x, double fd[2])
     bg_wnl_holonomic_kernel(c->q, c->p, fd);
 }
 
-/* Newton's method on h(q4, q5, q7) = 0 for q[4], started at q[4] (csrc/bg_roots.c). */
+/* Newton's method on h(q) = 0 for q[PITCH], started at q[PITCH] (csrc/bg_roots.c). */
 static int bg_wnl_newton_pitch(const double *p, double *q)
 {
     bg_wnl_pitch_ctx c;
@@ -5110,7 +5118,7 @@ int bg_wnl_pitch(int64_t n, const double *roll, const double *steer, int64_t np,
         const double *pi = bg_row(p, np, i, BG_WNL_N_PARAMETERS);
         double q[NQ] = { 0.0 };
         q[3] = roll[i];
-        q[PITCH] = pi[2];   /* the Newton start: lam */
+        bg_wnl_pitch_start_kernel(pi, &q[PITCH]);   /* the Newton start: lam */
         q[6] = steer[i];
         rc = bg_wnl_newton_pitch(pi, q);
         if (rc != BG_WNL_OK) return rc;
@@ -5174,8 +5182,8 @@ typedef struct {
     int64_t evaluations;
 } bg_wnl_motion;
 
-/* y' = f(y) for y = (q1..q8, u4, u6, u7): q5 re-solved first (y[4] the Newton start), then
-   q' = u, u_ind' = udot[4, 6, 7]. Writes the consistent q and u when given. */
+/* y' = f(y) for y = (q, u_ind): the pitch re-solved first (y[PITCH] the Newton start), then
+   q' = u, u_ind' = the independent entries of udot. Writes the consistent q and u when given. */
 static int bg_wnl_f(const bg_wnl_motion *m, const double *y, double *f, double *q_out,
                     double *u_out)
 {
