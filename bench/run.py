@@ -501,7 +501,7 @@ def main(argv=None):
     sweep(table, n, n, args.quick)
     calls(table)
     plant_calls(table)
-    extra = [m for m in ("nonlinear",) if (ROOT / "bench" / f"{m}.py").exists()]
+    extra = [m for m in ("nonlinear", "polyroots") if (ROOT / "bench" / f"{m}.py").exists()]
     for name in extra:
         __import__(f"bench.{name}", fromlist=["run"]).run(table, args.quick)
     table.show()

@@ -43,6 +43,9 @@
  *     as Horner's rule in twice the working precision; a step is taken only when it is below a
  *     quarter of the distance to the nearest other root (and keeps a pair off the real axis).
  *  6. Roots scaled back by 2^k, sorted by (re, im); a root would overflow -> BG_STATUS_DOMAIN.
+ *  Even polynomials p(t) = q(t^2) (degree >= 4, odd powers zero: a bicycle at v = 0) are
+ *  solved as q, their roots taken as +-sqrt(w): exact {z, -z} sets, imaginary roots with real
+ *  part exactly 0, whatever the path (the warm start is not used for them).
  *
  * Warm start (bg_poly_roots_warm): steps 1-2, then the given roots (scaled by 2^-k) as the
  * structured starting set of step 4 with at most BG_POLY_WARM_SWEEPS sweeps; accepted only if
@@ -761,10 +764,46 @@ static void bg_pr_low_(const bg_pr_poly_ *P, bg_pr_set_ *R)
     }
 }
 
+static int bg_pr_cold_(const bg_pr_poly_ *P, bg_pr_set_ *R);
+
+/* True when p(t) = q(t^2) (even degree, odd powers zero): its roots are then the square roots
+   +-sqrt(w) of the roots w of q, solved by bg_pr_cold_, so they come in exact {z, -z} sets
+   (the structure of a bicycle at v = 0) with purely imaginary roots exactly so. */
+static int bg_pr_even_(const bg_pr_poly_ *P, bg_pr_set_ *R, int *rc)
+{
+    bg_pr_poly_ Q;
+    bg_pr_set_ W;
+    int i;
+    if (P->d % 2 != 0) return 0;
+    for (i = 1; i <= P->d; i += 2)
+        if (P->b[i] != 0.0) return 0;
+    Q.d = P->d / 2;
+    Q.k = 0;
+    Q.nzero = 0;
+    for (i = 0; i <= Q.d; ++i) { Q.b[i] = P->b[2 * i]; Q.ab[i] = fabs(Q.b[i]); }
+    *rc = bg_pr_cold_(&Q, &W);
+    if (*rc != BG_STATUS_OK) return 1;
+    R->nr = R->nc = 0;
+    for (i = 0; i < W.nr; ++i) {
+        double w = W.xr[i], t = sqrt(fabs(w));
+        if (w > 0.0) { R->xr[R->nr++] = -t; R->xr[R->nr++] = t; }
+        else { R->cu[R->nc] = 0.0; R->cv[R->nc] = t; ++R->nc; }
+    }
+    for (i = 0; i < W.nc; ++i) {                /* sqrt(x + i y), y > 0, and its negative */
+        double x = W.cu[i], y = W.cv[i], t = sqrt(0.5 * (fabs(x) + hypot(x, y))), u, v;
+        if (x >= 0.0) { u = t; v = y / (2.0 * t); }
+        else { u = y / (2.0 * t); v = t; }
+        R->cu[R->nc] = u; R->cv[R->nc] = v; ++R->nc;
+        R->cu[R->nc] = -u; R->cv[R->nc] = v; ++R->nc;
+    }
+    return 1;
+}
+
 /* Cold solve of a prepared polynomial. */
 static int bg_pr_cold_(const bg_pr_poly_ *P, bg_pr_set_ *R)
 {
     int rc;
+    if (P->d >= 4 && bg_pr_even_(P, R, &rc)) return rc;
     if (P->d <= 2) {
         bg_pr_low_(P, R);
         return BG_STATUS_OK;
@@ -790,6 +829,16 @@ int bg_poly_roots(int degree, const double *a, double *re, double *im)
         return rc;
     }
     return bg_pr_output_(&P, &R, degree, re, im);
+}
+
+/* p(t) = q(t^2), solved that way by bg_pr_cold_ (never warm-started). */
+static int bg_pr_is_even_(const bg_pr_poly_ *P)
+{
+    int i;
+    if (P->d % 2 != 0 || P->d < 4) return 0;
+    for (i = 1; i <= P->d; i += 2)
+        if (P->b[i] != 0.0) return 0;
+    return 1;
 }
 
 /* The structured set of the previous roots re0, im0 (degree values), scaled by 2^-k: 1 when
@@ -836,7 +885,7 @@ int bg_poly_roots_warm(int degree, const double *a, const double *re0, const dou
         if (degree >= 1 && degree <= BG_PR_N) bg_pr_nan_(degree, re, im);
         return rc;
     }
-    if (P.d >= 3 && bg_pr_warm_set_(&P, degree, re0, im0, &R) &&
+    if (P.d >= 3 && !bg_pr_is_even_(&P) && bg_pr_warm_set_(&P, degree, re0, im0, &R) &&
         bg_pr_refine_(&P, &R, BG_POLY_WARM_SWEEPS)) {
         ok = 1;
     } else {

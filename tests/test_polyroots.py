@@ -403,3 +403,22 @@ def test_scaled_input_small_backward_error(coefficients, exponent):
     berr, rc = polyroots_c.backward_error(a, z)
     assert rc == 0
     assert berr.max() <= 1e-12, (a, z, berr)
+
+
+def test_even_polynomials_give_exact_plus_minus_sets():
+    """p(s) = q(s^2) (a model at v = 0): roots in exact {z, -z} sets, imaginary ones with real
+    part exactly 0, to 1e-12 of mpmath, the same from the sweep driver after an unrelated row."""
+    rng = np.random.default_rng(7)
+    for n in (2, 3, 4):
+        M, _, K0, _ = mechanical(rng, n)
+        a = second_order_determinant(M, np.zeros((n, n)), 9.81 * K0)
+        assert (a[1::2] == 0).all()
+        z, rc = polyroots_c.roots_one(a)
+        assert rc == 0
+        assert np.array_equal(np.sort(z), np.sort(-z))
+        assert (z.real[np.abs(z.real) < 1e-8 * np.abs(z)] == 0).all()
+        if separated(reference(a)):
+            assert relative_error(z, reference(a)) <= SEPARATED_RTOL
+        rows = np.array([from_roots(random_roots(rng, 2 * n), 1.0), a])
+        swept, status, _ = polyroots_c.sweep(rows)
+        assert (status == 0).all() and np.array_equal(swept[1], z)
