@@ -330,14 +330,15 @@ def rule_mask(table, names, rules):
 _LINE = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*=\s*(\S+?)\s*(?:\+/-\s*(\S+))?\s*$")
 
 
-def load_parameters(path, names, uncertainties=False):
-    """Read a BicycleParameters-style file of ``name = value`` or ``name = value+/-u`` lines.
+def read_parameter_file(path, names=()):
+    """Every line of a BicycleParameters-style file of ``name = value`` or
+    ``name = value+/-u`` lines, as a dict name -> (value, uncertainty, line number).
 
-    Blank lines and lines starting with '#' are skipped; names not in ``names`` are ignored.
-    Returns a dict name -> float, or (values, uncertainties) when ``uncertainties`` is true
-    (uncertainty 0.0 where none is given). Errors name the file and the line.
+    Blank lines and lines starting with '#' are skipped; the uncertainty is 0.0 where none is
+    given. A name of ``names`` given twice is an error (other repeated names: the last line
+    wins). Errors name the file and the line.
     """
-    values, uncs = {}, {}
+    entries = {}
     with open(path, encoding="utf-8") as fh:
         for lineno, raw in enumerate(fh, start=1):
             line = raw.strip()
@@ -356,13 +357,24 @@ def load_parameters(path, names, uncertainties=False):
                 raise ValueError(f"{path}:{lineno}: {name}: not a number: {line!r}") from None
             if not (math.isfinite(fval) and math.isfinite(func)):
                 raise ValueError(f"{path}:{lineno}: {name}: value must be finite")
-            if name in values and name in names:
+            if name in entries and name in names:
                 raise ValueError(f"{path}:{lineno}: {name} is given twice")
-            values[name], uncs[name] = fval, func
-    missing = [n for n in names if n not in values]
+            entries[name] = (fval, func, lineno)
+    return entries
+
+
+def load_parameters(path, names, uncertainties=False):
+    """Read a BicycleParameters-style file of ``name = value`` or ``name = value+/-u`` lines
+    (:func:`read_parameter_file`); names not in ``names`` are ignored.
+
+    Returns a dict name -> float, or (values, uncertainties) when ``uncertainties`` is true
+    (uncertainty 0.0 where none is given). Errors name the file and the line.
+    """
+    entries = read_parameter_file(path, names)
+    missing = [n for n in names if n not in entries]
     if missing:
         raise ValueError(f"{path}: missing parameter(s): " + ", ".join(missing))
-    vals = {n: values[n] for n in names}
+    vals = {n: entries[n][0] for n in names}
     if uncertainties:
-        return vals, {n: uncs[n] for n in names}
+        return vals, {n: entries[n][1] for n in names}
     return vals
