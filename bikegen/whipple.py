@@ -16,12 +16,13 @@ shape (n, 1), v of shape (1, m)); per-design work is done once per design. A val
 Compiled C kernels are used when present (built by ``pip install``); otherwise, or with
 ``backend="numpy"``, the numpy kernels printed from the same CasADi graph. Everything here is
 the model-independent runtime (bikegen.linear, bikegen.sensitivity) bound to the model's
-generated spec (bikegen/generated/whipple.spec.json); only the parameter files and the
-benchmark set are conveniences of this model.
+generated spec (bikegen/generated/whipple.spec.json); only the parameter files, the
+benchmark set and :func:`with_rider` (bikegen.riders) are conveniences of this model.
 """
 
 from . import linear as _linear
 from . import sensitivity as _sensitivity
+from . import riders as _riders
 
 _MODEL = _linear.LinearModel("whipple")
 
@@ -49,6 +50,10 @@ sensitivities = _SENSITIVITY.sensitivities
 eigenvalue_sensitivities = _SENSITIVITY.eigenvalue_sensitivities
 coefficient_jacobian = _SENSITIVITY.coefficient_jacobian
 sensitivity_table = _SENSITIVITY.table
+
+#: A rider (a rigid body, e.g. ``bikegen.riders.load("jason-browser")``) merged into the rear
+#: frame B: ``with_rider(p, rider)`` (bikegen.riders).
+with_rider = _riders.with_rider
 
 
 def benchmark_parameters():

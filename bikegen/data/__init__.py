@@ -1,1 +1,2 @@
-"""Data shipped with bikegen: measured bicycles (see bicycles/SOURCE.md)."""
+"""Data shipped with bikegen: measured bicycles and riders (see bicycles/SOURCE.md and
+riders/SOURCE.md)."""
