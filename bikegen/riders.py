@@ -169,6 +169,8 @@ def load(name_or_path, bicycle=None, uncertainties=False):
     uncertainties), as ``whipple.load_parameters`` does.
     """
     candidate = pathlib.Path(name_or_path)
+    if not candidate.is_file() and (candidate.suffix or len(candidate.parts) > 1):
+        raise ValueError(f"rider file {str(name_or_path)!r} not found")
     file = candidate if candidate.is_file() else path(str(name_or_path), bicycle)
     entries = _params.read_parameter_file(file, PARAMETERS + (LATERAL,))
     missing = [n for n in PARAMETERS if n not in entries]

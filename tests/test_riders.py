@@ -331,6 +331,8 @@ def test_names_errors():
     with pytest.raises(ValueError, match=r"unknown rider 'nobody'; known: jason-balanceassistv1, "
                                          r"jason-browser, jason-rigid \(or give a file\)"):
         riders.load("nobody")
+    with pytest.raises(ValueError, match=r"rider file 'no/such/RiderBenchmark.txt' not found"):
+        riders.load("no/such/RiderBenchmark.txt")
     with pytest.raises(ValueError, match=r"rider 'jason' was measured on several bicycles"):
         riders.load("jason")
     with pytest.raises(ValueError, match=r"rider 'jason' has no file for bicycle 'fisher'"):
