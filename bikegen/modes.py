@@ -1,35 +1,64 @@
 """Following eigenvalues continuously across speed and naming the modes.
 
-At each speed the four eigenvalues are permuted to be closest (in total distance) to those at
-the previous speed; the benchmark's names are then given at the highest speed of the sweep:
+At each speed the eigenvalues are permuted to be closest (in total distance) to those at the
+previous speed; the benchmark's names are then given at the highest speed of the sweep:
 the complex pair is the weave, of the two real roots the one nearer zero is the capsize mode
 and the other the castering mode (Meijaard et al. 2007, Sec. 4). Where all four are real (low
-speed) the pair that later becomes the weave is the one the tracking carries there.
+speed) the pair that later becomes the weave is the one the tracking carries there. Any number
+of eigenvalues per speed is followed (models with n degrees of freedom have 2n); the names are
+the Whipple bicycle's, given when there are four.
 """
 
+import functools
 import itertools
 
 import numpy as np
 
-_PERMS = np.array(list(itertools.permutations(range(4))))
+
+@functools.lru_cache(maxsize=None)
+def _permutations(n):
+    return np.array(list(itertools.permutations(range(n))), dtype=np.intp)
 
 
 def track(eig):
-    """Permute each row of ``eig`` (m, 4) for continuity along the first axis; returns a copy."""
+    """Permute each row of ``eig`` (m, N) for continuity along the first axis; returns a copy.
+
+    Row k is permuted by the permutation that minimizes its total distance to the already
+    permuted row k - 1. That distance does not depend on how row k - 1 was permuted (relabel
+    the sum), so the best permutation between each pair of raw rows is found for all rows at
+    once and the permutations are then composed along the rows."""
     eig = np.asarray(eig, dtype=complex)
-    out = eig.copy()
-    for k in range(1, len(eig)):
-        prev = out[k - 1]
-        cost = np.abs(eig[k][_PERMS] - prev[None, :]).sum(axis=1)
-        out[k] = eig[k][_PERMS[np.argmin(cost)]]
-    return out
+    m = len(eig)
+    if m < 2:
+        return eig.copy()
+    perms = _permutations(eig.shape[1])
+    best = np.empty((m, eig.shape[1]), dtype=np.intp)
+    best[0] = np.arange(eig.shape[1])
+    n = eig.shape[1]
+    cols = np.arange(n)
+    step = max(1, (1 << 20) // (perms.size or 1))          # bounded temporary arrays
+    for s in range(1, m, step):
+        e = min(m, s + step)
+        # dist[k, i, j] = |eig[k][i] - eig[k - 1][j]|; a permutation's cost sums dist[k, perm[j], j]
+        dist = np.abs(eig[s:e, :, None] - eig[s - 1:e - 1, None, :])
+        cost = dist[:, perms, cols].sum(axis=2)
+        best[s:e] = perms[np.argmin(cost, axis=1)]
+    order = np.empty_like(best)
+    order[0] = best[0]
+    for k in range(1, m):            # out[k] = eig[k][best[k][order[k - 1]]]
+        order[k] = best[k][order[k - 1]]
+    return np.take_along_axis(eig, order, axis=1)
 
 
 def label(tracked):
-    """Names ('weave', 'weave', 'capsize', 'castering') of the tracked columns, decided at the
-    last row (the highest speed); columns that are not identifiable are named 'mode k'."""
-    last = tracked[-1]
-    names = [f"mode {k + 1}" for k in range(4)]
+    """Names of the tracked columns, decided at the last row (the highest speed): with four
+    eigenvalues ('weave', 'weave', 'capsize', 'castering') where identifiable; columns that are
+    not identifiable, and every column of other sizes, are named 'mode k'."""
+    last = np.asarray(tracked)[-1]
+    n = len(last)
+    names = [f"mode {k + 1}" for k in range(n)]
+    if n != 4:
+        return names
     cplx = [k for k in range(4) if abs(last[k].imag) > 1e-12 * max(1.0, abs(last[k]))]
     real = [k for k in range(4) if k not in cplx]
     for k in cplx:
@@ -38,8 +67,6 @@ def label(tracked):
         a, b = sorted(real, key=lambda k: abs(last[k].real))
         names[a], names[b] = "capsize", "castering"
     return names
-
-
 def eigenvectors(A, eig):
     """Roll and steer components (m, 4, 2) of the eigenvectors of state matrices A (m, 4, 4)
     for the eigenvalues ``eig`` (m, 4) (e.g. tracked ones), each scaled so that its larger
