@@ -337,28 +337,38 @@ def load_parameters(path, names, uncertainties=False):
     Returns a dict name -> float, or (values, uncertainties) when ``uncertainties`` is true
     (uncertainty 0.0 where none is given). Errors name the file and the line.
     """
-    values, uncs = {}, {}
     with open(path, encoding="utf-8") as fh:
-        for lineno, raw in enumerate(fh, start=1):
-            line = raw.strip()
-            if not line or line.startswith("#"):
-                continue
-            text = line.replace("+/-", " +/- ").replace("  ", " ")
-            m = _LINE.match(text)
-            if not m:
-                raise ValueError(f"{path}:{lineno}: cannot parse {line!r} "
-                                 "(expected 'name = value' or 'name = value+/-uncertainty')")
-            name, val, unc = m.group(1), m.group(2), m.group(3)
-            try:
-                fval = float(val)
-                func = float(unc) if unc is not None else 0.0
-            except ValueError:
-                raise ValueError(f"{path}:{lineno}: {name}: not a number: {line!r}") from None
-            if not (math.isfinite(fval) and math.isfinite(func)):
-                raise ValueError(f"{path}:{lineno}: {name}: value must be finite")
-            if name in values and name in names:
-                raise ValueError(f"{path}:{lineno}: {name} is given twice")
-            values[name], uncs[name] = fval, func
+        return parse_parameters(fh, names, path, uncertainties=uncertainties)
+
+
+def parse_parameters(lines, names, source, uncertainties=False):
+    """:func:`load_parameters` of text already in memory: ``lines`` is an iterable of lines (a
+    str is split into lines), ``source`` the name errors give in place of a file's path (e.g.
+    an uploaded file's name)."""
+    if isinstance(lines, str):
+        lines = lines.splitlines()
+    values, uncs = {}, {}
+    path = source
+    for lineno, raw in enumerate(lines, start=1):
+        line = raw.strip()
+        if not line or line.startswith("#"):
+            continue
+        text = line.replace("+/-", " +/- ").replace("  ", " ")
+        m = _LINE.match(text)
+        if not m:
+            raise ValueError(f"{path}:{lineno}: cannot parse {line!r} "
+                             "(expected 'name = value' or 'name = value+/-uncertainty')")
+        name, val, unc = m.group(1), m.group(2), m.group(3)
+        try:
+            fval = float(val)
+            func = float(unc) if unc is not None else 0.0
+        except ValueError:
+            raise ValueError(f"{path}:{lineno}: {name}: not a number: {line!r}") from None
+        if not (math.isfinite(fval) and math.isfinite(func)):
+            raise ValueError(f"{path}:{lineno}: {name}: value must be finite")
+        if name in values and name in names:
+            raise ValueError(f"{path}:{lineno}: {name} is given twice")
+        values[name], uncs[name] = fval, func
     missing = [n for n in names if n not in values]
     if missing:
         raise ValueError(f"{path}: missing parameter(s): " + ", ".join(missing))
@@ -366,3 +376,10 @@ def load_parameters(path, names, uncertainties=False):
     if uncertainties:
         return vals, {n: uncs[n] for n in names}
     return vals
+
+
+def format_parameters(values, names):
+    """The text of a BicycleParameters-style file (``name = value`` lines, sorted by name as
+    BicycleParameters writes them) of one design ``values``; floats are written exactly
+    (shortest repr), so :func:`parse_parameters` reads back the same numbers."""
+    return "".join(f"{n} = {float(values[n])!r}\n" for n in sorted(names))

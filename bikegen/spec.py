@@ -82,3 +82,12 @@ class ModelParameters:
         naming the file. With ``uncertainties=True`` returns (values, uncertainties).
         """
         return _params.load_parameters(path, self.names, uncertainties=uncertainties)
+
+    def parse_parameters(self, text, source, uncertainties=False):
+        """:meth:`load_parameters` of a file's text already in memory (e.g. an upload);
+        errors name ``source`` and the line."""
+        return _params.parse_parameters(text, self.names, source, uncertainties=uncertainties)
+
+    def format_parameters(self, p):
+        """The BicycleParameters-style file text of one design ``p`` (values written exactly)."""
+        return _params.format_parameters(p, self.names)

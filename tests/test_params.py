@@ -121,3 +121,41 @@ def test_every_shipped_bicycle_loads_and_validates():
             warnings.simplefilter("ignore")         # measured inertias may warn
             P = whipple.parameters(p)
         assert np.isfinite(whipple.eigenvalues(P, np.linspace(0, 10, 11))).all()
+
+
+def test_parameter_text_reads_as_the_file_reads(tmp_path):
+    """params.parse_parameters on text in memory gives what load_parameters gives on the same
+    file, values, uncertainties and errors (the source's name in place of the path)."""
+    from bikegen import bicycles, params, whipple
+    src = bicycles.path("browser")
+    text = src.read_text()
+    assert params.parse_parameters(text, whipple.PARAMETERS, "upload") == \
+        whipple.load_parameters(src)
+    assert params.parse_parameters(text, whipple.PARAMETERS, "upload", uncertainties=True) == \
+        whipple.load_parameters(src, uncertainties=True)
+    bad = tmp_path / "Bad.txt"
+    bad.write_text(text.replace("mB = ", "mB = lots", 1))
+    with pytest.raises(ValueError) as from_file:
+        whipple.load_parameters(bad)
+    with pytest.raises(ValueError) as from_text:
+        params.parse_parameters(bad.read_text(), whipple.PARAMETERS, "Bad.txt")
+    assert str(from_text.value) == str(from_file.value).replace(str(bad), "Bad.txt")
+    assert str(from_text.value).startswith("Bad.txt:16: mB: not a number")   # line 16 is mB
+
+
+def test_formatted_parameters_read_back_exactly(tmp_path):
+    """format_parameters writes every float exactly, in BicycleParameters' order (sorted by
+    name, as its files are)."""
+    from bikegen import bicycles, params, whipple
+    import bikegen
+    p = whipple.load_parameters(bicycles.path("browser"))
+    p["c"], p["IBxz"] = 0.1 + 0.2, -1e-300
+    text = params.format_parameters(p, whipple.PARAMETERS)
+    path = tmp_path / "MineBenchmark.txt"
+    path.write_text(text)
+    assert whipple.load_parameters(path) == p
+    names = [line.split(" = ")[0] for line in text.splitlines()]
+    assert names == sorted(whipple.PARAMETERS)
+    assert [ln.split(" = ")[0] for ln in bicycles.path("browser").read_text().splitlines()] \
+        == names
+    assert bikegen.model("whipple").format_parameters(p) == text
