@@ -4,6 +4,10 @@ import numpy as np
 
 from . import modes
 
+#: A released bicycle has fallen once |roll| exceeds this (deg) or |steer| FALL_STEER_DEG.
+FALL_ROLL_DEG = 60.0
+FALL_STEER_DEG = 90.0
+
 
 def _pyplot():
     try:
@@ -124,7 +128,8 @@ def release_figure(path=None, speeds=(5.0, 3.0), roll_rate=0.5, duration=10.0, b
             traj = wnl.simulate(p, q0, u0, t, rtol=1e-10, atol=1e-12, backend=backend)
         except KernelError as exc:
             traj = exc.trajectory
-        keep = (np.abs(traj.q[:, 3]) <= np.radians(60.0)) & (np.abs(traj.q[:, 6]) <= np.radians(90.0))
+        keep = (np.abs(traj.q[:, 3]) <= np.radians(FALL_ROLL_DEG)) & \
+            (np.abs(traj.q[:, 6]) <= np.radians(FALL_STEER_DEG))
         n = int(np.argmin(keep)) if not keep.all() else keep.size
         tt, roll, steer = traj.t[:n], np.degrees(traj.q[:n, 3]), np.degrees(traj.q[:n, 6])
         fell = n < t.size
