@@ -7,7 +7,7 @@ CC     ?= cc
 CSTRICT := -std=c99 -Wall -Wextra -Werror -pedantic
 BUILD  := build/c
 
-.PHONY: all derive derive-check test test-c test-py demo bench clean lib sanitize
+.PHONY: all derive derive-check test test-c test-py test-browser demo bench clean lib sanitize
 
 all: test
 
@@ -48,7 +48,17 @@ derive-check: $(STAMP)
 
 # the suite on every CPU; the tests that share a derivation run on one worker (xdist groups)
 test-py: lib
-	$(PY) -m pytest -q -n auto --dist loadgroup
+	$(PY) -m pytest -q -n auto --dist loadgroup -m "not browser"
+
+# the explorer in headless Chromium (Debian's chromium and chromium-driver must be installed:
+# apt-get install chromium chromium-driver); not part of make test
+BROWSER_STAMP := $(VENV)/.bikegen-browser-installed
+$(BROWSER_STAMP): $(STAMP)
+	$(PY) -m pip install -q -e '.[explore,browser]'
+	touch $@
+
+test-browser: lib $(BROWSER_STAMP)
+	$(PY) -m pytest -q -p no:xdist -m browser tests/test_explore_browser.py
 
 test: test-c test-py
 
@@ -57,7 +67,7 @@ demo: lib
 
 BENCH_STAMP := $(VENV)/.bikegen-bench-installed
 $(BENCH_STAMP): $(STAMP)
-	$(PY) -m pip install -q -e '.[bench]'
+	$(PY) -m pip install -q -e '.[bench,explore]'
 	touch $@
 
 bench: lib $(BENCH_STAMP)

@@ -8,6 +8,7 @@
     bikegen simulate --bike NAME_OR_FILE --speed 5 --roll-rate 0.5 --duration 10 [--plot] [--csv]
     bikegen simulate --model rocking --amplitude 0.05 [--plot]
     bikegen claims
+    bikegen explore [--port N] [--no-browser] [--host H]
 
 Ranges are ``start:stop:count``. User mistakes give a one-line error and exit status 2.
 """
@@ -256,6 +257,10 @@ def build_parser():
     s = sub.add_parser("claims", help="summary of the claims ledger")
     s.add_argument("--verdict", help="also list the claims with this verdict")
     s.set_defaults(func=cmd_claims)
+    from . import explore          # the explorer's options and entry point live in its package
+    s = sub.add_parser("explore", help=explore.HELP)
+    explore.add_arguments(s)
+    s.set_defaults(func=explore.command)
     return ap
 
 

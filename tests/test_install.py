@@ -76,6 +76,10 @@ def test_pip_install_builds_the_kernels(tmp_path):
     packages = sorted(p.name for p in site.iterdir()
                       if p.name not in ("bin", "__pycache__") and not p.name.endswith(".dist-info"))
     assert packages == ["bikegen"]
+    # the explorer's page, script and style are installed with it (package data)
+    static = site / "bikegen" / "explore" / "static"
+    assert sorted(p.name for p in static.iterdir()) == sorted(
+        p.name for p in (ROOT / "bikegen" / "explore" / "static").iterdir())
     work = tmp_path / "work"
     (work / "generated").mkdir(parents=True)
     (work / "generated" / "__init__.py").write_text("raise ImportError('not ours')\n")
