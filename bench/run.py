@@ -41,7 +41,8 @@ def timeit(fn, repeat=5, number=1):
 class Table:
     """Rows (median, min, max per unit; ratio against a reference), notes, and the goals of the
     performance issue: ``goal=("ratio", 30)`` means the ratio should be at least 30x,
-    ``goal=("time", 20e-6)`` that the median should be under 20 us, ``goal=("best-ratio", 1.8,
+    ``goal=("time", 20e-6)`` that the median should be under 20 us, ``goal=("max-time", 1.0)``
+    that the slowest should be under 1 s, ``goal=("best-ratio", 1.8,
     r)`` that the ratio ``r`` of best times (computed by the caller) should be at least 1.8x.
     Goals are reported, never asserted."""
 
@@ -75,7 +76,7 @@ class Table:
             ref = base.get(r["group"]) if r["ref"] is None else r["ref"]
             ratio = None if ref in (None, 0) else ref / r["median"]
             shown = "" if ratio is None else f"{ratio:.2f}x" if ratio < 10 else f"{ratio:.1f}x"
-            yield r, shown, _goal_text(r["goal"], ratio, r["median"])
+            yield r, shown, _goal_text(r["goal"], ratio, r["median"], r["max"])
 
     def show(self):
         print(f"\n{'benchmark':<58} {'median':>10} {'min':>10} {'max':>10} {'ratio':>8}  goal")
@@ -99,10 +100,13 @@ class Table:
         return "\n".join(out)
 
 
-def _goal_text(goal, ratio, median):
+def _goal_text(goal, ratio, median, worst=None):
     if goal is None:
         return ""
     kind, value = goal[:2]
+    if kind == "max-time":            # judged on the slowest of the measurements
+        return f"all < {fmt(value)}: " + ("met" if worst is not None and worst < value
+                                           else "MISSED")
     if kind == "best-ratio":          # judged on a ratio the caller computed from best times
         best = goal[2]
         host = (f"; the host's own ceiling in this run {goal[3]:.2f}x"
@@ -501,7 +505,7 @@ def main(argv=None):
     sweep(table, n, n, args.quick)
     calls(table)
     plant_calls(table)
-    extra = [m for m in ("nonlinear",) if (ROOT / "bench" / f"{m}.py").exists()]
+    extra = [m for m in ("nonlinear", "explore") if (ROOT / "bench" / f"{m}.py").exists()]
     for name in extra:
         __import__(f"bench.{name}", fromlist=["run"]).run(table, args.quick)
     table.show()

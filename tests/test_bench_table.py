@@ -21,6 +21,8 @@ def _table():
     t.add("calls", "own reference", "per call", (10e-6,) * 3, 1, ref=40e-6)
     t.add("calls", "threads", "per call", (10e-6,) * 3, 1, goal=("best-ratio", 1.8, 1.79))
     t.add("calls", "host", "per call", (10e-6,) * 3, 1, goal=("best-ratio", 1.8, 1.85, 1.9))
+    t.add("clients", "all fast", "per request", (0.1, 0.05, 0.9), 1, ref=0, goal=("max-time", 1.0))
+    t.add("clients", "one slow", "per request", (0.1, 0.05, 1.2), 1, ref=0, goal=("max-time", 1.0))
     return t
 
 
@@ -36,6 +38,8 @@ def test_ratios_and_goals():
     assert cells["threads"][1] == ">= 1.8x on the best times (1.79x): MISSED"
     assert cells["host"][1] == (">= 1.8x on the best times (1.85x; the host's own ceiling in "
                                 "this run 1.90x): met")
+    assert cells["all fast"] == ("", "all < 1 s: met")             # the median is not judged
+    assert cells["one slow"] == ("", "all < 1 s: MISSED")
 
 
 def test_markdown_and_results_file(tmp_path, capsys):

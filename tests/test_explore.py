@@ -106,7 +106,7 @@ def test_the_page_and_every_asset_load_from_the_app_alone(server):
 
 
 def test_the_catalogue_is_the_registry(server):
-    status, data = 200, json.loads(fetch(server, "GET", "/api/models")[2])
+    data = json.loads(fetch(server, "GET", "/api/models")[2])
     names = [m["name"] for m in data["models"]]
     assert names == [n for n, a in bikegen.models().items() if "linear" in a]
     whip = data["models"][names.index("whipple")]
