@@ -330,37 +330,43 @@ def rule_mask(table, names, rules):
 _LINE = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*=\s*(\S+?)\s*(?:\+/-\s*(\S+))?\s*$")
 
 
-def read_parameter_file(path, names=()):
-    """Every line of a BicycleParameters-style file of ``name = value`` or
-    ``name = value+/-u`` lines, as a dict name -> (value, uncertainty, line number).
-
-    Blank lines and lines starting with '#' are skipped; the uncertainty is 0.0 where none is
-    given. A name of ``names`` given twice is an error (other repeated names: the last line
-    wins). Errors name the file and the line.
-    """
+def parameter_entries(lines, names=(), source="<text>"):
+    """Every entry of BicycleParameters-style text (an iterable of lines, or a str) of
+    ``name = value`` or ``name = value+/-u`` lines, as a dict name -> (value, uncertainty, line
+    number). Blank lines and lines starting with '#' are skipped; the uncertainty is 0.0 where
+    none is given. A name of ``names`` given twice is an error (other repeated names: the last
+    line wins). Errors name ``source`` (a file's path, an upload's name) and the line."""
+    if isinstance(lines, str):
+        lines = lines.splitlines()
+    path = source
     entries = {}
-    with open(path, encoding="utf-8") as fh:
-        for lineno, raw in enumerate(fh, start=1):
-            line = raw.strip()
-            if not line or line.startswith("#"):
-                continue
-            text = line.replace("+/-", " +/- ").replace("  ", " ")
-            m = _LINE.match(text)
-            if not m:
-                raise ValueError(f"{path}:{lineno}: cannot parse {line!r} "
-                                 "(expected 'name = value' or 'name = value+/-uncertainty')")
-            name, val, unc = m.group(1), m.group(2), m.group(3)
-            try:
-                fval = float(val)
-                func = float(unc) if unc is not None else 0.0
-            except ValueError:
-                raise ValueError(f"{path}:{lineno}: {name}: not a number: {line!r}") from None
-            if not (math.isfinite(fval) and math.isfinite(func)):
-                raise ValueError(f"{path}:{lineno}: {name}: value must be finite")
-            if name in entries and name in names:
-                raise ValueError(f"{path}:{lineno}: {name} is given twice")
-            entries[name] = (fval, func, lineno)
+    for lineno, raw in enumerate(lines, start=1):
+        line = raw.strip()
+        if not line or line.startswith("#"):
+            continue
+        text = line.replace("+/-", " +/- ").replace("  ", " ")
+        m = _LINE.match(text)
+        if not m:
+            raise ValueError(f"{path}:{lineno}: cannot parse {line!r} "
+                             "(expected 'name = value' or 'name = value+/-uncertainty')")
+        name, val, unc = m.group(1), m.group(2), m.group(3)
+        try:
+            fval = float(val)
+            func = float(unc) if unc is not None else 0.0
+        except ValueError:
+            raise ValueError(f"{path}:{lineno}: {name}: not a number: {line!r}") from None
+        if not (math.isfinite(fval) and math.isfinite(func)):
+            raise ValueError(f"{path}:{lineno}: {name}: value must be finite")
+        if name in entries and name in names:
+            raise ValueError(f"{path}:{lineno}: {name} is given twice")
+        entries[name] = (fval, func, lineno)
     return entries
+
+
+def read_parameter_file(path, names=()):
+    """:func:`parameter_entries` of a file: every entry with its value, uncertainty and line."""
+    with open(path, encoding="utf-8") as fh:
+        return parameter_entries(fh, names, path)
 
 
 def load_parameters(path, names, uncertainties=False):
@@ -370,7 +376,17 @@ def load_parameters(path, names, uncertainties=False):
     Returns a dict name -> float, or (values, uncertainties) when ``uncertainties`` is true
     (uncertainty 0.0 where none is given). Errors name the file and the line.
     """
-    entries = read_parameter_file(path, names)
+    return _select(read_parameter_file(path, names), names, path, uncertainties)
+
+
+def parse_parameters(lines, names, source, uncertainties=False):
+    """:func:`load_parameters` of text already in memory: ``lines`` is an iterable of lines (a
+    str is split into lines), ``source`` the name errors give in place of a file's path (e.g.
+    an uploaded file's name)."""
+    return _select(parameter_entries(lines, names, source), names, source, uncertainties)
+
+
+def _select(entries, names, path, uncertainties):
     missing = [n for n in names if n not in entries]
     if missing:
         raise ValueError(f"{path}: missing parameter(s): " + ", ".join(missing))
@@ -378,3 +394,10 @@ def load_parameters(path, names, uncertainties=False):
     if uncertainties:
         return vals, {n: entries[n][1] for n in names}
     return vals
+
+
+def format_parameters(values, names):
+    """The text of a BicycleParameters-style file (``name = value`` lines, sorted by name as
+    BicycleParameters writes them) of one design ``values``; floats are written exactly
+    (shortest repr), so :func:`parse_parameters` reads back the same numbers."""
+    return "".join(f"{n} = {float(values[n])!r}\n" for n in sorted(names))
