@@ -88,4 +88,16 @@ kernels = Extension(
     py_limited_api=False,
 )
 
-setup(ext_modules=[kernels], cmdclass={"build_ext": OptionalBuildExt})
+# generated/optimal: the trajectory optimizer's point kernels in CasADi's external-function
+# convention (bikegen.optimal loads them with casadi.external), a library of their own: about
+# 1.3 MB of straight-line code, compiled at -O0 (3 s; -O2 takes 1.5 min for a 2.7x faster
+# Hessian, while IPOPT's linear algebra dominates a solve).
+optimal = Extension(
+    "bikegen._optimal",
+    sources=sorted(glob.glob("generated/optimal/*.c")),
+    extra_compile_args=["-std=c99", "-O0"],
+    py_limited_api=False,
+)
+
+setup(ext_modules=[kernels] + ([optimal] if optimal.sources else []),
+      cmdclass={"build_ext": OptionalBuildExt})

@@ -28,7 +28,7 @@ import sympy as sp
 from .. import sx
 from ..printer import program
 from ..progress import step
-from . import (Output, error_table, kernel_layout, kernels_context, parameter_lines,
+from . import (Output, error_table, kernel_layout, kernels_context, optimal, parameter_lines,
                source_of)
 
 #: Error codes: (code, C name, message); codes in INPUT_CODES mean bad input (ValueError), the
@@ -155,9 +155,23 @@ def derive(module):
         "entry_points": ENTRY_POINTS,
         "errors": error_table(ERRORS, INPUT_CODES),
     }
-    return Output(files={
+    files = {
         f"c/bikegen_{base}.h": ("c/bikegen_whipple_nonlinear.h.j2", common),
         f"c/bikegen_{base}.c": ("c/bikegen_whipple_nonlinear.c.j2",
                                 dict(common, programs=c_progs)),
         f"{base}.py": ("python/kernels.py.j2", numpy_context),
-    }, spec=spec, sources=sources(module))
+    }
+    # the trajectory optimizer's functions (derive/analyses/optimal.py)
+    with step(f"optimizer functions: {base}"):
+        opt_fns, layout = optimal.functions(module, fns)
+        opt_json, opt_c = f"{base}_optimal.json", f"optimal/bikegen_{model.name}_optimal.c"
+        opt_progs = optimal.c_programs(opt_fns)
+    spec["optimal"] = dict(layout, functions=opt_json, prefix=optimal.PREFIX,
+                           kernels=kernel_layout(opt_fns),
+                           sizes={f.name(): f.n_instructions() for f in opt_fns})
+    files[opt_json] = ("spec/casadi.json.j2", {"data": {
+        "casadi": ca.__version__, "functions": optimal.serialized(opt_fns)}})
+    files[opt_c] = ("c/bikegen_optimal.c.j2", dict(
+        model_title=model.title, json_file=opt_json, prefix=optimal.PREFIX,
+        variables=layout["variables"], n_parameters=len(model.names), programs=opt_progs))
+    return Output(files=files, spec=spec, sources=sources(module))
