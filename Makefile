@@ -58,10 +58,12 @@ demo: lib
 BENCH_STAMP := $(VENV)/.bikegen-bench-installed
 $(BENCH_STAMP): $(STAMP)
 	$(PY) -m pip install -q -e '.[bench]'
+	$(PY) -m pip install -q --no-deps opty==1.5.0 symbrim==0.1.0
 	touch $@
 
 bench: lib $(BENCH_STAMP)
 	$(PY) bench/run.py
+	$(PY) bench/optimal.py --plot docs/lane_change.png
 
 clean:
 	rm -rf build out .pytest_cache

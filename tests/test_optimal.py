@@ -1,0 +1,246 @@
+"""bikegen.optimal: the optimum satisfies the discretized dynamics and constraints, the objective
+recomputed independently, the continuous equations of motion between nodes (bikegen's own
+nonlinear kernels, not the optimizer's), the compiled kernels against CasADi's AD of the
+serialized residual, bad problems and failed solves. The full-size reproduction of the paper's
+table is marked slow (about a minute each here)."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+ca = pytest.importorskip("casadi")
+
+#: the Browser's measured rear-frame inertia breaks the triangle inequality by 2.3 % (a warning)
+pytestmark = pytest.mark.filterwarnings("ignore:rear frame inertia:UserWarning")
+
+from bikegen import optimal, whipple, whipple_nonlinear as wn  # noqa: E402
+from bikegen.spec import directory  # noqa: E402
+
+#: Stienstra, Brockie & Moore (2023), Table "results": cost, tracking cost, input cost, mean
+#: tracking error (m), for Optimizations #1-#3.
+PAPER = {
+    "Browser": (1.579e-3, 3.267e-4, 5.011e-1, 9.526e-3),
+    "Pista": (1.434e-3, 8.676e-5, 5.392e-1, 4.909e-3),
+    "Fisher": (1.276e-3, 9.468e-5, 4.726e-1, 5.128e-3),
+}
+
+
+def bike(name):
+    import warnings
+    from bikegen import bicycles
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")          # Browser's measured inertia: triangle warning
+        return bicycles.load(name)
+
+
+@pytest.fixture(scope="module")
+def browser():
+    return bike("Browser")
+
+
+@pytest.fixture(scope="module")
+def coarse(browser):
+    """The lane change on a coarse grid (40 nodes, 2 s, 8 m: the same problem shape)."""
+    return optimal.lane_change(browser, nodes=40, duration=2.0, length=8.0, straight=2.5)
+
+
+def test_coarse_optimum_converges_and_satisfies_the_discrete_equations(coarse):
+    assert coarse.success, coarse.status
+    res = coarse.solution.residuals
+    assert res["holonomic"] < 1e-8          # m
+    assert res["nonholonomic"] < 1e-8       # m/s
+    assert res["dynamics"] < 1e-7           # N m (IPOPT's tolerance 1e-8, scaled)
+    assert res["collocation"] < 1e-10
+
+
+def test_objective_recomputed_from_the_trajectory(coarse):
+    """cost = h sum over all nodes [(1 - w)(q2 - target(q1))^2 + w (Tp^2 + T7^2)], written
+    here from the paper's formula, not from the module's terms."""
+    sol, d = coarse.solution, coarse.problem.lane
+    h = d["duration"] / (d["nodes"] - 1)
+    q1, q2 = sol.q[:, 0], sol.q[:, 1]
+    s, X1, X2 = d["straight"], d["length"], d["offset"]
+    target = np.where(q1 < s, 0.0, np.where(q1 <= X1 - s,
+                                             X2 * (1 - np.cos(np.pi * (q1 - s) / (X1 - 2 * s))) / 2,
+                                             X2))
+    track = h * np.sum((q2 - target) ** 2)
+    tp, t7 = (sol.torques[:, sol.torque_names.index(n)] for n in ("Tp", "T7"))
+    effort = h * np.sum(tp ** 2 + t7 ** 2)
+    assert coarse.tracking_cost == pytest.approx(track, rel=1e-12)
+    assert coarse.input_cost == pytest.approx(effort, rel=1e-12)
+    assert coarse.cost == pytest.approx((1 - d["weight"]) * track + d["weight"] * effort,
+                                        rel=1e-12)
+    assert coarse.mean_tracking_error == pytest.approx(math.sqrt(track / d["duration"]),
+                                                       rel=1e-12)
+
+
+def test_boundary_conditions_and_bounds(coarse):
+    sol, d = coarse.solution, coarse.problem.lane
+    first = coarse.problem.node_at(d["duration"] / d["nodes"])
+    assert first == 1                        # the paper's t1 lands on the second node
+    assert np.all(sol.q[first, [0, 1, 2, 3, 5, 6, 7]] == 0.0)
+    np.testing.assert_array_equal(sol.q[-1, [0, 1, 2, 3, 6]], [d["length"], d["offset"], 0, 0, 0])
+    assert np.all(np.abs(sol.torques[:, sol.torque_names.index("T7")]) <= 20 + 1e-9)
+    assert np.all(sol.torques[:, sol.torque_names.index("T6")] == 0)
+    assert np.all(sol.u[:, 5] <= 1e-9)       # forward: rear wheel rate u6 <= 0
+
+
+def test_optimum_obeys_bikegen_nonlinear_model(coarse, browser):
+    """At every node the optimizer's accelerations solve the equations of bikegen's nonlinear
+    kernels (M, F, A from bikegen.whipple_nonlinear.equations, a separate code path), with the
+    pedal torque's reaction on the rear frame removed: M a - F - A^T lam = 0 for some lam."""
+    sol = coarse.solution
+    m = coarse.problem.model
+    oa = m.offsets["a"]
+    worst = 0.0
+    for i in coarse.problem.residual_points:
+        q, u = sol.q[i], sol.u[i]
+        a = sol.x[i, oa:oa + 8]
+        tp, t7 = (sol.torques[i, sol.torque_names.index(n)] for n in ("Tp", "T7"))
+        E = wn.equations(browser, q, u, [0.0, -tp, t7])       # Tp as a reacted T6 = -Tp ...
+        F = E["F"] - tp * np.array([0, 0, math.sin(q[3]), 0, 1, 0, 0, 0])  # ... reaction removed
+        r = E["M"] @ a - F
+        lam = np.linalg.lstsq(E["A"].T, r, rcond=None)[0]
+        worst = max(worst, np.abs(r - E["A"].T @ lam).max())
+    assert worst < 1e-7
+
+
+def test_compiled_kernels_equal_the_serialized_residual(browser):
+    """The C kernels (CasADi external) against CasADi's AD of the serialized residual, at
+    random points: same sparsity, values to 1e-12 relative."""
+    mc = optimal.OptimalModel("whipple", compiled=None)
+    if not mc.compiled:
+        pytest.skip("compiled optimizer kernels not built")
+    mv = optimal.OptimalModel("whipple", compiled=False)
+    rng = np.random.default_rng(7)
+    p = np.array([browser[k] for k in whipple.PARAMETERS])
+    for _ in range(5):
+        x = rng.normal(size=mc.nx)
+        mu = rng.normal(size=mc.nr)
+        for name, args in (("point_kernel", (x, p)), ("jacobian", (x, p)),
+                           ("hessian", (x, p, mu))):
+            c, v = getattr(mc, name)(*args), getattr(mv, name)(*args)
+            assert c.sparsity() == v.sparsity(), name
+            c, v = np.array(c.nonzeros()), np.array(v.nonzeros())
+            np.testing.assert_allclose(c, v, rtol=1e-12, atol=1e-12 * np.abs(v).max())
+
+
+def test_serialized_functions_load_with_this_casadi():
+    spec = json.loads((directory() / "whipple.spec.json").read_text())["analyses"]["nonlinear"]
+    stored = json.loads((directory() / spec["optimal"]["functions"]).read_text())
+    f = ca.Function.deserialize(stored["functions"]["point"])
+    assert f.nnz_in(0) == sum(n for _, n in spec["optimal"]["variables"])
+    assert stored["casadi"].split(".")[:2] == ca.__version__.split(".")[:2]
+
+
+@pytest.mark.parametrize("method", ["trapezoidal", "hermite_simpson"])
+def test_higher_order_methods_on_a_coarse_grid(browser, method):
+    """Trapezoidal and Hermite-Simpson (11 nodes) solve the coarse lane change and satisfy
+    their own collocation equations and the constraints at every point (nodes and midpoints).
+    On finer grids of this problem they do not converge here (README: not validated)."""
+    r = optimal.lane_change(browser, nodes=11, duration=2.0, length=8.0, straight=2.5,
+                            method=method, options={"max_iter": 300})
+    assert r.success, r.status
+    res = r.solution.residuals
+    assert res["holonomic"] < 1e-8 and res["nonholonomic"] < 1e-8
+    assert res["dynamics"] < 1e-7 and res["collocation"] < 1e-10
+    assert r.problem.residual_points.size == r.problem.point_times.size
+
+
+def test_defect_between_nodes_shrinks_with_the_method_order(browser):
+    """Integrate bikegen's nonlinear model (Dormand-Prince, 1e-10) from each node over one
+    interval with the optimal torques held (zero-order: backward Euler's own assumption), and
+    compare with the next node: the mean defect of backward Euler shrinks about linearly."""
+    defects = []
+    for n in (21, 41):
+        r = optimal.lane_change(browser, nodes=n, duration=1.6, length=6.0, straight=1.5)
+        assert r.success
+        sol = r.solution
+        d = []
+        for i in range(2, n - 1):
+            tp, t7 = (sol.torques[i + 1, sol.torque_names.index(k)] for k in ("Tp", "T7"))
+
+            def torque(t, q, u, tp=tp, t7=t7):
+                return np.array([0.0, -tp, t7])
+            # Tp reacted by the rear frame here: compare the independent coordinates only
+            tr = wn.simulate(browser, sol.q[i], sol.u[i, [3, 5, 6]],
+                             [sol.t[i], sol.t[i + 1]], torques=torque, rtol=1e-10, atol=1e-12)
+            d.append(np.abs(tr.q[-1, [3, 6]] - sol.q[i + 1, [3, 6]]).max())
+        defects.append(np.mean(d))
+    assert defects[1] < 0.35 * defects[0]     # O(h^2) per interval: a quarter
+
+
+def test_bad_problems_raise_named_errors(browser):
+    with pytest.raises(ValueError, match="nodes"):
+        optimal.Problem(browser, 2, 1.0)
+    with pytest.raises(ValueError, match="duration"):
+        optimal.Problem(browser, 10, -1.0)
+    with pytest.raises(ValueError, match="method"):
+        optimal.Problem(browser, 10, 1.0, method="euler")
+    with pytest.raises(ValueError, match="inputs"):
+        optimal.Problem(browser, 10, 1.0, inputs=["T9"])
+    prob = optimal.Problem(browser, 10, 1.0, inputs=["T7"])
+    with pytest.raises(ValueError, match="lower <= upper"):
+        prob.bound("q1", 1.0, 0.0)
+    with pytest.raises(ValueError, match="unknown variable"):
+        prob.bound("q9", 0.0, 1.0)
+    prob.bound("u1", 0.0, 10.0)
+    with pytest.raises(ValueError, match="outside its bounds"):
+        prob.fix("u1", -1.0, 0)
+    with pytest.raises(ValueError, match="objective"):
+        prob.solve(np.zeros((10, prob.model.nx)))
+    prob.effort(1.0)
+    with pytest.raises(ValueError, match="guess: expected shape"):
+        prob.solve(np.zeros((9, prob.model.nx)))
+    bad = np.zeros((10, prob.model.nx))
+    bad[3, 2] = np.nan
+    with pytest.raises(ValueError, match="NaN"):
+        prob.solve(bad)
+    with pytest.raises(ValueError, match="q: expected shape"):
+        prob.guess(np.linspace(0, 1, 5), np.zeros((5, 7)), np.zeros((5, 8)))
+    with pytest.raises(ValueError, match="missing parameter"):
+        optimal.Problem({"w": 1.0}, 10, 1.0)
+
+
+def test_infeasible_problem_is_a_status_not_an_exception(browser):
+    """18 m in 3.6 s needs 5 m/s; 60 m cannot be covered with u1 <= 10 m/s: IPOPT reports it."""
+    r = optimal.lane_change(browser, nodes=30, duration=3.6, length=60.0, straight=20.0,
+                            options={"max_iter": 200})
+    assert not r.success
+    assert r.status != "Solve_Succeeded" and isinstance(r.status, str)
+    assert np.isfinite(r.cost)
+
+
+def test_warm_start_from_a_neighbouring_offset(coarse, browser):
+    """A sweep step: the offset 1.0 -> 1.1 m solved from the previous optimum and its
+    multipliers takes fewer iterations than from the simulated ride, to the same optimum."""
+    cold = optimal.lane_change(browser, nodes=40, duration=2.0, length=8.0, straight=2.5,
+                               offset=1.1)
+    warm = optimal.lane_change(browser, nodes=40, duration=2.0, length=8.0, straight=2.5,
+                               offset=1.1, warm=coarse)
+    assert cold.success and warm.success
+    assert warm.iterations < cold.iterations
+    assert warm.cost == pytest.approx(cold.cost, rel=1e-6)
+
+
+def test_lane_change_figure(coarse, tmp_path):
+    pytest.importorskip("matplotlib")
+    fig = optimal.lane_change_figure(coarse, tmp_path / "lane.png")
+    assert (tmp_path / "lane.png").stat().st_size > 10000
+    for ax in fig.axes:
+        assert ax.get_xlabel() and ax.get_ylabel() and "(" in ax.get_ylabel()
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(PAPER))
+def test_paper_table_rows(name):
+    """Optimizations #1-#3 of the paper to 1 % (cost, tracking and input cost, mean tracking
+    error). Observed (backward Euler with every acceleration from the differences, see
+    README): Browser cost 1.5785e-3 (-0.03 %)."""
+    r = optimal.lane_change(bike(name))
+    assert r.success, r.status
+    got = (r.cost, r.tracking_cost, r.input_cost, r.mean_tracking_error)
+    for value, ref, what in zip(got, PAPER[name], ("cost", "tracking", "input", "error")):
+        assert value == pytest.approx(ref, rel=1e-2), (name, what, value, ref)
