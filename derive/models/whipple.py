@@ -162,6 +162,13 @@ MODEL = ms.Model(
                       "pitch_start": "lam",
                       # the C API's prefix (bg_<output name> by default)
                       "prefix": "bg_wnl",
+                      # the trajectory optimizer (derive/analyses/optimal.py): its C prefix and
+                      # the torques it adds (Stienstra et al. 2023's pedal torque)
+                      "optimal": {"prefix": "bg_wopt_", "unreacted_torques": [
+                          {"name": "Tp", "meaning": "pedal torque on the rear wheel alone (no "
+                                                    "reaction on the rear frame), positive "
+                                                    "forward: -Tp about C.y",
+                           "body": "D", "axis_frame": "C", "axis": "y", "sign": -1}]},
                       # the model paragraph of the C header
                       "header": [
                           "Model: derive/models/whipple.py (Kane's method; Meijaard et al. 2007, "
