@@ -385,10 +385,7 @@ class LinearModel(_spec.ModelParameters):
         coefficient table ``coef``) is asymptotically stable (see :func:`stable_width`)."""
         if self.closed_form:
             return stable_width(coef, vmax, self.index)
-        rows = np.atleast_2d(np.asarray(coef, dtype=np.float64))
-        return np.array([sum(max(0.0, min(hi, vmax) - lo)
-                             for lo, hi in _stability.stable_intervals(row, self.layout)
-                             if lo < vmax) for row in rows])
+        return _stability.stable_width(coef, self.layout, vmax)
 
     def stable_intervals(self, coef):
         """Open speed intervals of asymptotic stability of one design's coefficient row."""

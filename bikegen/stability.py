@@ -330,3 +330,22 @@ def stable_intervals(row, layout):
     highs = cuts[1:] + [np.inf]
     stable = is_stable(row[0], layout, np.array(tests))
     return [(lo, hi) for lo, hi, ok in zip(cuts, highs, stable) if ok]
+
+
+def stable_width(table, layout, vmax):
+    """Total length (m/s) of the speed intervals in (0, vmax) where each design (rows of the
+    table (n, width)) is asymptotically stable, vectorized over the designs: the cut points of
+    :func:`stable_intervals` below vmax, one test point per gap (its midpoint), the stable gaps'
+    lengths summed. Equal to summing :func:`stable_intervals` clipped to (0, vmax)."""
+    table = np.atleast_2d(np.asarray(table, dtype=np.float64))
+    n = table.shape[0]
+    found = _condition_roots(table, layout)
+    speeds = _speeds(layout, np.concatenate(list(found.values()), axis=1))
+    with np.errstate(invalid="ignore"):
+        speeds = np.where(speeds < vmax, speeds, np.nan)
+    cuts = np.sort(np.concatenate([np.zeros((n, 1)), speeds, np.full((n, 1), float(vmax))],
+                                  axis=1), axis=1)
+    cuts = np.where(np.isnan(cuts), float(vmax), cuts)
+    lo, hi = cuts[:, :-1], cuts[:, 1:]
+    ok = is_stable(table[:, None, :], layout, 0.5 * (lo + hi)) & (hi > lo)
+    return np.where(ok, hi - lo, 0.0).sum(axis=1)

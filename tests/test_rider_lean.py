@@ -307,3 +307,18 @@ def test_c_and_numpy_backends_agree():
         assert (dist <= 1e-12 * np.maximum(1.0, radius)).all()
         np.testing.assert_array_equal(wrl.is_stable(p, v, backend="c"),
                                       wrl.is_stable(p, v, backend="numpy"))
+
+
+def test_stable_width_is_the_sum_of_the_stable_intervals():
+    """stable_width (vectorized over designs) equals the stable intervals of each design
+    clipped to (0, vmax), to 1e-12 m/s, for 40 random joints and vmax = 6 and 15 m/s."""
+    rng = np.random.default_rng(5)
+    p = dict(JASON, k9=rng.uniform(0.0, 600.0, 40), c9=rng.uniform(0.0, 80.0, 40))
+    coef = wrl.coefficients(p)
+    for vmax in (6.0, 15.0):
+        width = wrl.stable_width(coef, vmax)
+        for k in range(40):
+            one = wrl.boundaries(dict(JASON, k9=p["k9"][k], c9=p["c9"][k]))["stable"]
+            want = sum(max(0.0, min(hi, vmax) - lo) for lo, hi in one if lo < vmax)
+            assert width[k] == pytest.approx(want, abs=1e-12)
+    assert (wrl.stable_width(coef, 15.0) > 0).any()
