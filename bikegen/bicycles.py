@@ -20,12 +20,32 @@ def path(name):
     raise ValueError(f"unknown bicycle {name!r}; known: {', '.join(names())} (or give a file)")
 
 
+def title(name_or_file):
+    """A bicycle's name for titles: 'benchmark', 'browser', or a file's stem without
+    'Benchmark' (``.../MyBikeBenchmark.txt`` -> 'MyBike')."""
+    text = str(name_or_file)
+    if text.lower() in names():
+        return text.lower()
+    stem = pathlib.Path(text).stem
+    return stem[: -len("Benchmark")] if stem.endswith("Benchmark") and stem != "Benchmark" else stem
+
+
+def _looks_like_a_path(text):
+    return any(sep in text for sep in ("/", "\\")) or pathlib.Path(text).suffix != ""
+
+
 def load(name_or_file):
-    """Benchmark parameters of a bicycle given by name or by the path of a parameter file."""
+    """Benchmark parameters of a bicycle given by name or by the path of a parameter file
+    (FileNotFoundError for a path that does not exist, ValueError for an unknown name)."""
     from bikegen import whipple
-    if str(name_or_file).lower() == "benchmark":
+    text = str(name_or_file)
+    if text.lower() == "benchmark":
         return whipple.benchmark_parameters()
-    candidate = pathlib.Path(name_or_file)
+    candidate = pathlib.Path(text)
     if candidate.is_file():
         return whipple.load_parameters(candidate)
-    return whipple.load_parameters(path(str(name_or_file)))
+    if candidate.is_dir():
+        raise IsADirectoryError(21, "is a directory", text)
+    if _looks_like_a_path(text):
+        raise FileNotFoundError(2, "no such file", text)
+    return whipple.load_parameters(path(text))

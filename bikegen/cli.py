@@ -6,26 +6,42 @@
     bikegen sensitivity --bike NAME_OR_FILE [--by weave|capsize|max] [--top N]
     bikegen map --bike NAME_OR_FILE --vary c=-0.05:0.2:200 --vary lam=0:0.6:200 [--vmax 10] --plot map.png
     bikegen simulate --bike NAME_OR_FILE --speed 5 --roll-rate 0.5 --duration 10 [--plot] [--csv]
-    bikegen simulate --model rocking --amplitude 0.05 [--plot]
-    bikegen claims
+    bikegen simulate --model rocking --amplitude 0.05 [--plot] [--csv]
+    bikegen claims [--verdict WORD]
 
-Ranges are ``start:stop:count``. User mistakes give a one-line error and exit status 2.
+Ranges are ``start:stop:count`` (negative values may be typed as they are: ``--speeds
+-5:5:11``). Mistakes give a one-line error naming the option and exit status 2; warnings print
+as one line each; a bicycle that falls is a result (exit status 0). Only the files asked for
+(``--plot``, ``--csv``) are written.
 """
 
 import argparse
 import json
+import math
 import pathlib
+import re
 import sys
+import warnings
 
 import numpy as np
+
+from .numerics.loops import FIG8 as _FIG8
 
 
 class UserError(Exception):
     """A mistake in the command line or its inputs: printed as one line, no traceback."""
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse with one-line errors (``bikegen eig: error: argument --speeds: ...``)."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
+# -- values ------------------------------------------------------------------------------------
 def parse_range(text, what="range"):
-    """``start:stop:count`` -> numpy array (count >= 1)."""
+    """``start:stop:count`` -> numpy array (count >= 1; a single value when count is 1)."""
     try:
         start, stop, count = text.split(":")
         start, stop, count = float(start), float(stop), int(count)
@@ -33,9 +49,87 @@ def parse_range(text, what="range"):
         raise UserError(f"bad {what} {text!r}: expected start:stop:count, e.g. 0:10:101") from None
     if count < 1:
         raise UserError(f"bad {what} {text!r}: count must be at least 1")
+    if count > MAX_POINTS:
+        raise UserError(f"bad {what} {text!r}: count must be at most {MAX_POINTS}")
     if not (np.isfinite(start) and np.isfinite(stop)):
         raise UserError(f"bad {what} {text!r}: start and stop must be finite")
     return np.linspace(start, stop, count)
+
+
+#: Largest count of a range, and of the output times of a simulation.
+MAX_POINTS = 10**7
+#: Longest simulation (s).
+MAX_DURATION = 3600.0
+
+
+def _finite(text):
+    """argparse type: a finite float."""
+    try:
+        x = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not math.isfinite(x):
+        raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}")
+    return x
+
+
+def _integer(text):
+    try:
+        return int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+
+
+def number(x):
+    """Plain decimal text of a float for CSV files and tables: the shortest string that reads
+    back as the same float, without an exponent ('0.01', '-3.13164'); zero (either sign) is '0'."""
+    x = float(x)
+    if x == 0:
+        return "0"
+    if not math.isfinite(x):
+        return repr(x)
+    return np.format_float_positional(x, unique=True, trim="-")
+
+
+def write_csv(path, header, columns):
+    """A CSV file: one header line of names, then rows of plain decimals (:func:`number`)."""
+    rows = np.column_stack(columns) if columns else np.empty((0, 0))
+    with open(path, "w", encoding="utf-8") as fh:
+        fh.write(",".join(header) + "\n")
+        for row in rows:
+            fh.write(",".join(number(x) for x in row) + "\n")
+
+
+# -- outputs -----------------------------------------------------------------------------------
+def _check_output(path, option):
+    """Refuse an output file that cannot be written, before any work is done."""
+    if path is None:
+        return
+    p = pathlib.Path(path)
+    if p.is_dir():
+        raise UserError(f"{option} {path}: is a directory")
+    parent = p.parent
+    if not parent.is_dir():
+        raise UserError(f"{option} {path}: no such directory {str(parent)!r}")
+
+
+def _write(path, option, write):
+    """Run write(path), turning a failure to write into a one-line error naming the option."""
+    try:
+        write(path)
+    except OSError as exc:
+        raise UserError(f"{option} {path}: {exc.strerror or exc}") from None
+    print(f"wrote {path}")
+
+
+def _figures(args):
+    """The figure module when --plot was given (checked before any work), else None."""
+    if not getattr(args, "plot", None):
+        return None
+    from . import plots
+    if not plots.available():
+        raise UserError(f"--plot needs matplotlib: {plots.figures_hint()}")
+    return plots
 
 
 def progress(done, total, label, stream=None):
@@ -46,14 +140,29 @@ def progress(done, total, label, stream=None):
         stream.flush()
 
 
+# -- models and bicycles -----------------------------------------------------------------------
+def _linear_model(args):
+    """The linear model of the boundaries, eig, map and sensitivity commands (one place)."""
+    from bikegen import whipple
+    return whipple
+
+
 def _bike(name):
     from . import bicycles
     try:
         return bicycles.load(name)
-    except (ValueError, OSError) as exc:
-        raise UserError(str(exc)) from None
+    except OSError as exc:
+        raise UserError(f"--bike {name}: {exc.strerror or exc}") from None
+    except ValueError as exc:
+        raise UserError(f"--bike {name}: {exc}") from None
 
 
+def _bike_title(name):
+    from . import bicycles
+    return bicycles.title(name)
+
+
+# -- commands ----------------------------------------------------------------------------------
 def cmd_bikes(args):
     """List the bicycles known by name."""
     from . import bicycles
@@ -62,8 +171,8 @@ def cmd_bikes(args):
 
 def cmd_boundaries(args):
     """Closed-form weave and capsize speeds and the stable intervals (m/s)."""
-    from bikegen import whipple
-    b = whipple.boundaries(_bike(args.bike))
+    model = _linear_model(args)
+    b = model.boundaries(_bike(args.bike))
     weave = [v for v in b["weave"] if np.isfinite(v)]
     print("weave speed(s):   " + (", ".join(f"{v:.6f}" for v in weave) or "none") + " m/s")
     cap = b["capsize"][0]
@@ -77,13 +186,16 @@ def cmd_boundaries(args):
 
 def cmd_eig(args):
     """Eigenvalues (1/s) versus speed, modes followed and named; optional mode shapes, CSV, figure."""
-    from bikegen import whipple
     from . import modes
+    model = _linear_model(args)
+    _check_output(args.csv, "--csv")
+    _check_output(args.plot, "--plot")
+    plots = _figures(args)
     p = _bike(args.bike)
     speeds = parse_range(args.speeds, "--speeds")
-    eig = modes.track(whipple.eigenvalues(p, speeds))
-    names = modes.label(eig)
-    vectors = modes.eigenvectors(whipple.state_space(p, speeds)[0], eig) if args.vectors else None
+    P = model.parameters(p)
+    eig, names = modes.follow(lambda v: model.eigenvalues(P, v), speeds)
+    vectors = modes.eigenvectors(model.state_space(P, speeds)[0], eig) if args.vectors else None
     if args.csv:
         header = ["v"] + [f"{n}_{k}_{part}" for k, n in enumerate(names) for part in ("re", "im")]
         cols = [speeds] + [f(eig[:, k]) for k in range(4) for f in (np.real, np.imag)]
@@ -92,16 +204,14 @@ def cmd_eig(args):
                        for dof in ("roll", "steer") for part in ("re", "im")]
             cols += [f(vectors[:, k, j]) for k in range(4) for j in range(2)
                      for f in (np.real, np.imag)]
-        np.savetxt(args.csv, np.column_stack(cols), delimiter=",", header=",".join(header),
-                   comments="")
-        print(f"wrote {args.csv}")
-    if args.plot:
-        from . import plots
-        plots.eigenvalues_vs_speed(speeds, eig, whipple.boundaries(p), title=f"{args.bike}",
-                                   path=args.plot)
-        print(f"wrote {args.plot}")
+        _write(args.csv, "--csv", lambda path: write_csv(path, header, cols))
+    if plots is not None:
+        title = f"{_bike_title(args.bike)}: eigenvalues vs speed"
+        b = model.boundaries(P)
+        _write(args.plot, "--plot", lambda path: plots.eigenvalues_vs_speed(
+            speeds, eig, b, title=title, path=path, names=names))
     if not args.csv and not args.plot:
-        print(f"{'v':>9}  " + "  ".join(f"{n:>22}" for n in names))
+        print(f"{'v (m/s)':>9}  " + "  ".join(f"{n + ' (1/s)':>22}" for n in names))
         for i, (v, row) in enumerate(zip(speeds, eig)):
             print(f"{v:9.4f}  " + "  ".join(f"{z.real:+.6f}{z.imag:+.6f}j".rjust(22) for z in row))
             if vectors is not None:
@@ -119,10 +229,11 @@ def _vary(spec, names):
     return name, parse_range(rng, f"--vary {name}")
 
 
-def stability_map(p, xname, xs, yname, ys, vmax, chunk=20000, report=None):
+def stability_map(p, xname, xs, yname, ys, vmax, chunk=20000, report=None, model=None):
     """Width (m/s) of the stable speed range in (0, vmax) over a grid of two parameters:
     array (len(ys), len(xs)), from the closed-form boundaries."""
-    from bikegen import whipple
+    if model is None:
+        from bikegen import whipple as model
     X, Y = np.meshgrid(xs, ys)
     flat = X.size
     width = np.empty(flat)
@@ -131,8 +242,8 @@ def stability_map(p, xname, xs, yname, ys, vmax, chunk=20000, report=None):
         q = dict(p)
         q[xname] = X.ravel()[start:stop]
         q[yname] = Y.ravel()[start:stop]
-        coef = whipple.coefficients(q)
-        width[start:stop] = whipple.stable_width(coef, vmax)
+        coef = model.coefficients(q)
+        width[start:stop] = model.stable_width(coef, vmax)
         if report:
             report(stop, flat)
     return width.reshape(X.shape)
@@ -140,64 +251,160 @@ def stability_map(p, xname, xs, yname, ys, vmax, chunk=20000, report=None):
 
 def cmd_map(args):
     """Width of the stable speed range over a grid of two parameters, as an image (and CSV)."""
-    from bikegen import whipple
-    p = _bike(args.bike)
+    model = _linear_model(args)
     if len(args.vary) != 2:
-        raise UserError("map needs exactly two --vary NAME=start:stop:count")
-    (xn, xs), (yn, ys) = (_vary(s, whipple.PARAMETERS) for s in args.vary)
-    width = stability_map(p, xn, xs, yn, ys, args.vmax,
+        raise UserError(f"map needs exactly two --vary NAME=start:stop:count, got {len(args.vary)}")
+    (xn, xs), (yn, ys) = (_vary(s, model.PARAMETERS) for s in args.vary)
+    if xn == yn:
+        raise UserError(f"--vary {xn} is given twice: vary two different parameters")
+    if not args.vmax > 0:
+        raise UserError(f"--vmax must be positive (m/s), got {number(args.vmax)}")
+    if xs.size * ys.size > MAX_POINTS:
+        raise UserError(f"--vary: {xs.size} x {ys.size} designs, at most {MAX_POINTS}")
+    _check_output(args.csv, "--csv")
+    _check_output(args.plot, "--plot")
+    plots = _figures(args)
+    p = _bike(args.bike)
+    width = stability_map(p, xn, xs, yn, ys, args.vmax, model=model,
                           report=lambda d, t: progress(d, t, "designs"))
     if args.csv:
-        np.savetxt(args.csv, width, delimiter=",",
-                   header=f"rows {yn} {ys[0]}:{ys[-1]}:{ys.size}; cols {xn} {xs[0]}:{xs[-1]}:{xs.size}")
-        print(f"wrote {args.csv}")
-    from . import plots
-    path = args.plot or "stability_map.png"
-    plots.stability_map(xs, ys, width, xn, yn, args.vmax, path=path,
-                        mark=(p[xn], p[yn]), title=f"{args.bike}: width of the stable speed range")
-    print(f"wrote {path}")
+        header = (f"# width of the stable speed range in (0, {number(args.vmax)}) m/s; "
+                  f"rows {yn} {number(ys[0])}:{number(ys[-1])}:{ys.size}; "
+                  f"columns {xn} {number(xs[0])}:{number(xs[-1])}:{xs.size}")
+
+        def write(path):
+            with open(path, "w", encoding="utf-8") as fh:
+                fh.write(header + "\n")
+                for row in width:
+                    fh.write(",".join(number(x) for x in row) + "\n")
+        _write(args.csv, "--csv", write)
+    if plots is not None:
+        units = model._MODEL.units
+        title = f"{_bike_title(args.bike)}: width of the stable speed range"
+        _write(args.plot, "--plot", lambda path: plots.stability_map(
+            xs, ys, width, xn, yn, args.vmax, path=path, mark=(p[xn], p[yn]), title=title,
+            units=units))
     print(f"stable somewhere below {args.vmax:g} m/s for {np.mean(width > 0):.1%} of the designs")
 
 
-def cmd_simulate(args):
-    """Simulate the nonlinear Whipple model (or the rocking plant loops) and report/plot roll and steer."""
-    if args.model == "rocking":
-        from . import rocking
-        res = rocking.simulate_rocking(args.amplitude)
-        print(f"rocking at v_re = 0 with speed reference +-{args.amplitude} m/s: "
-              + ("stable" if res.get("stable", False) else "loses stability"))
-        if args.plot:
-            rocking.rocking_figure(args.plot, amplitudes=[args.amplitude])
-            print(f"wrote {args.plot}")
-        return
+def _simulate_whipple(args):
+    """The nonlinear Whipple bicycle released upright: roll, steer, and its fall if it falls."""
     from bikegen import whipple_nonlinear as wn
+    _check_output(args.csv, "--csv")
+    _check_output(args.plot, "--plot")
+    plots = _figures(args)
+    if not args.duration > 0:
+        raise UserError(f"--duration must be positive (s), got {number(args.duration)}")
+    if args.duration > MAX_DURATION:
+        raise UserError(f"--duration must be at most {MAX_DURATION:g} s, got {number(args.duration)}")
     p = wn.parameters(_bike(args.bike))
-    if args.duration <= 0:
-        raise UserError("--duration must be positive")
     t = np.linspace(0.0, args.duration, int(round(args.duration * 100)) + 1)
-    q0 = wn.configuration(p, roll=args.roll, steer=0.0)
+    if t.size < 2:
+        t = np.array([0.0, args.duration])
+    try:
+        q0 = wn.configuration(p, roll=args.roll, steer=0.0)
+    except wn._nl.KernelError:
+        raise UserError(f"--roll {number(args.roll)}: the front wheel cannot touch the ground "
+                        "at this roll angle") from None
     rR = float(p["rR"])
     traj = wn.simulate(p, q0, [args.roll_rate, -args.speed / rR, 0.0], t)
-    roll, steer = traj.q[:, 3], traj.q[:, 6]
-    print(f"final roll {np.degrees(roll[-1]):+.3f} deg, steer {np.degrees(steer[-1]):+.3f} deg "
-          f"after {traj.t[-1]:.2f} s; max |roll| {np.degrees(np.abs(roll).max()):.3f} deg")
+    roll, steer = traj.q[:, wn.ROLL], traj.q[:, wn.STEER]
+    fall = traj.fall
+    if fall is not None:
+        print(f"the bicycle {fall.describe()}: roll {math.degrees(fall.q[wn.ROLL]):+.1f} deg, "
+              f"steer {math.degrees(fall.q[wn.STEER]):+.1f} deg")
+    else:
+        print(f"final roll {math.degrees(roll[-1]):+.3f} deg, steer {math.degrees(steer[-1]):+.3f}"
+              f" deg after {traj.t[-1]:.2f} s; max |roll| {np.degrees(np.abs(roll).max()):.3f} deg")
     if args.csv:
-        np.savetxt(args.csv, np.column_stack([traj.t, traj.q, traj.u]), delimiter=",",
-                   header="t," + ",".join(f"q{k}" for k in range(1, 9)) + ","
-                   + ",".join(f"u{k}" for k in range(1, 9)), comments="")
-        print(f"wrote {args.csv}")
-    if args.plot:
-        from . import plots
-        plots.roll_steer(traj.t, roll, steer, title=f"{args.bike} at {args.speed:g} m/s",
-                         path=args.plot)
-        print(f"wrote {args.plot}")
+        header = (["t"] + [f"q{k}" for k in range(1, 9)] + [f"u{k}" for k in range(1, 9)])
+        cols = [traj.t, *traj.q.T, *traj.u.T]
+        if fall is not None:
+            cols = [np.append(c, x) for c, x in zip(cols, [fall.t, *fall.q, *fall.u])]
+        _write(args.csv, "--csv", lambda path: write_csv(path, header, cols))
+    if plots is not None:
+        title = f"{_bike_title(args.bike)} at {args.speed:g} m/s"
+        _write(args.plot, "--plot", lambda path: plots.roll_steer(
+            traj.t, roll, steer, title=title, path=path, fall=fall))
+
+
+def _simulate_rocking(args):
+    """The Chidzonga & Eitelberg plant rocking at zero speed under the Sec. 4 loop."""
+    from . import rocking
+    if not args.amplitude > 0:
+        raise UserError("--amplitude must be positive (m/s: the square-wave speed reference "
+                        f"swings between +A and -A), got {number(args.amplitude)}")
+    if not args.duration > 0:
+        raise UserError(f"--duration must be positive (s), got {number(args.duration)}")
+    if args.duration > MAX_DURATION:
+        raise UserError(f"--duration must be at most {MAX_DURATION:g} s, got {number(args.duration)}")
+    _check_output(args.csv, "--csv")
+    _check_output(args.plot, "--plot")
+    plots = _figures(args)
+    res = rocking.simulate_rocking(args.amplitude, t_end=args.duration)
+    fell = not res["stable"][0]
+    print(f"rocking at v_re = 0 with speed reference +/-{args.amplitude:g} m/s: "
+          + (f"falls at t = {res['t_fall'][0]:.2f} s" if fell else
+             f"upright after {args.duration:g} s (max |tilt| {math.degrees(res['peak'][0]):.3f} deg)"))
+    if args.csv:
+        keep = res["t"] <= res["t_fall"][0]
+        x, r, u = res["x"][keep, 0], res["r"][keep, 0], res["u"][keep, 0]
+        from . import plant
+        header = ["t"] + list(plant.STATE) + ["reference"] + [f"u{k}" for k in range(1, u.shape[1] + 1)]
+        _write(args.csv, "--csv", lambda path: write_csv(
+            path, header, [res["t"][keep], *x.T, r, *u.T]))
+    if plots is not None:
+        _write(args.plot, "--plot", lambda path: rocking.rocking_figure(
+            path, amplitudes=[args.amplitude], t_end=args.duration))
+
+
+#: simulate's models: the function that runs each and its options with their defaults (the
+#: one place that says which option applies to which model; an option given to a model it
+#: does not apply to is refused).
+SIMULATE_MODELS = {
+    "whipple": (_simulate_whipple, {"bike": "benchmark", "speed": 5.0, "roll": 0.0,
+                                    "roll_rate": 0.5, "duration": 10.0}),
+    "rocking": (_simulate_rocking, {"amplitude": _FIG8["amplitude"], "duration": _FIG8["t_end"]}),
+}
+#: Options of simulate that every model takes.
+SIMULATE_COMMON = ("plot", "csv")
+
+
+def cmd_simulate(args):
+    """Simulate the nonlinear Whipple model (or the rocking plant loops) and report/plot."""
+    run, defaults = SIMULATE_MODELS[args.model]
+    every = set().union(*(d for _, d in SIMULATE_MODELS.values()))
+    for name in sorted(every - set(defaults)):
+        if getattr(args, name) is not None:
+            option = "--" + name.replace("_", "-")
+            raise UserError(f"{option} does not apply to --model {args.model} (its options: "
+                            + ", ".join("--" + k.replace("_", "-") for k in
+                                        list(defaults) + list(SIMULATE_COMMON)) + ")")
+    for name, value in defaults.items():
+        if getattr(args, name) is None:
+            setattr(args, name, value)
+    run(args)
+
+
+def _claims_path():
+    from bikegen import generated
+    return pathlib.Path(generated.__file__).resolve().parent / "claims.json"
+
+
+def verdict_words():
+    """The ledger's verdict words, in ledger order (read from claims.json, their one source
+    at run time)."""
+    try:
+        ledger = json.loads(_claims_path().read_text(encoding="utf-8"))
+        return [v["verdict"] for v in ledger["verdicts"]]
+    except (OSError, ValueError, KeyError):       # pragma: no cover - a broken install
+        return []
 
 
 def cmd_claims(args):
     """Summary of the claims ledger: verdict counts per document."""
-    from bikegen import generated
-    path = pathlib.Path(generated.__file__).resolve().parent / "claims.json"
-    ledger = json.loads(path.read_text())
+    path = _claims_path()
+    ledger = json.loads(path.read_text(encoding="utf-8"))
     data = ledger["claims"]
     sources = sorted({c["id"].split(":")[0] for c in data})
     verdicts = [v["verdict"] for v in ledger["verdicts"]]      # in ledger order
@@ -207,82 +414,177 @@ def cmd_claims(args):
         print(f"{s:<10}" + "".join(f"{sum(c['verdict'] == v for c in rows):>18}" for v in verdicts)
               + f"{len(rows):>8}")
     if args.verdict:
-        for c in data:
-            if c["verdict"] == args.verdict:
-                print(f"{c['id']}: {c['where']}")
+        chosen = [c for c in data if c["verdict"] == args.verdict]
+        print(f"{len(chosen)} claim(s) with verdict {args.verdict!r}:")
+        for c in chosen:
+            print(f"{c['id']}: {c['where']}")
     print(f"full ledger: {path.with_name('CLAIMS.md')}")
-
-
-def build_parser():
-    """The argparse parser of the ``bikegen`` command."""
-    ap = argparse.ArgumentParser(prog="bikegen", description="bicycle dynamics kernels")
-    sub = ap.add_subparsers(dest="command", required=True)
-    s = sub.add_parser("bikes", help="list the bicycles known by name")
-    s.set_defaults(func=cmd_bikes)
-    s = sub.add_parser("boundaries", help="weave and capsize speeds and the stable range")
-    s.add_argument("--bike", default="benchmark")
-    s.set_defaults(func=cmd_boundaries)
-    s = sub.add_parser("eig", help="eigenvalues versus speed, modes followed and named")
-    s.add_argument("--bike", default="benchmark")
-    s.add_argument("--speeds", default="0:10:101")
-    s.add_argument("--vectors", action="store_true",
-                   help="also the eigenvectors' roll and steer components (mode shapes)")
-    s.add_argument("--plot")
-    s.add_argument("--csv")
-    s.set_defaults(func=cmd_eig)
-    s = sub.add_parser("sensitivity", help="ranked sensitivities of the weave and capsize speeds")
-    s.add_argument("--bike", default="benchmark")
-    s.add_argument("--by", choices=("weave", "capsize", "max"), default="weave")
-    s.add_argument("--top", type=int)
-    s.set_defaults(func=cmd_sensitivity)
-    s = sub.add_parser("map", help="stability map over two parameters")
-    s.add_argument("--bike", default="benchmark")
-    s.add_argument("--vary", action="append", default=[], metavar="NAME=start:stop:count")
-    s.add_argument("--vmax", type=float, default=10.0, help="speeds considered: 0 < v < vmax")
-    s.add_argument("--plot")
-    s.add_argument("--csv")
-    s.set_defaults(func=cmd_map)
-    s = sub.add_parser("simulate", help="the nonlinear bicycle, or the rocking plant loops")
-    s.add_argument("--model", choices=("whipple", "rocking"), default="whipple")
-    s.add_argument("--bike", default="benchmark")
-    s.add_argument("--speed", type=float, default=5.0, help="forward speed, m/s")
-    s.add_argument("--roll", type=float, default=0.0, help="initial roll, rad")
-    s.add_argument("--roll-rate", type=float, default=0.5, help="initial roll rate, rad/s")
-    s.add_argument("--duration", type=float, default=10.0, help="seconds")
-    s.add_argument("--amplitude", type=float, default=0.05, help="rocking speed reference, m/s")
-    s.add_argument("--plot")
-    s.add_argument("--csv")
-    s.set_defaults(func=cmd_simulate)
-    s = sub.add_parser("claims", help="summary of the claims ledger")
-    s.add_argument("--verdict", help="also list the claims with this verdict")
-    s.set_defaults(func=cmd_claims)
-    return ap
 
 
 def cmd_sensitivity(args):
     """Ranked sensitivities (elasticities) of the weave and capsize speeds."""
-    from . import sensitivity, whipple
-    rows = whipple.sensitivity_table(_bike(args.bike), by=args.by)
+    from . import sensitivity
+    model = _linear_model(args)
+    if args.top is not None and args.top < 1:
+        raise UserError(f"--top must be at least 1, got {args.top}")
+    rows = model.sensitivity_table(_bike(args.bike), by=args.by)
     if args.top is not None:
-        if args.top < 1:
-            raise UserError(f"--top must be at least 1, got {args.top}")
         rows = rows[:args.top]
-    print(f"boundary-speed sensitivities of {args.bike}, ranked by |elasticity| ({args.by}); "
-          "elasticity = (p / v) dv/dp")
+    print(f"boundary-speed sensitivities of {_bike_title(args.bike)}, ranked by |elasticity| "
+          f"({args.by}); elasticity = (p / v) dv/dp")
     print("\n".join(sensitivity.format_table(rows)))
 
 
-def main(argv=None):
-    """Entry point of the ``bikegen`` console script; returns the exit status (2 for user mistakes)."""
-    args = build_parser().parse_args(argv)
+# -- parser ------------------------------------------------------------------------------------
+BIKE_HELP = ("bicycle: a name from `bikegen bikes` or a BicycleParameters-style parameter file "
+             "(default: benchmark)")
+
+
+def build_parser():
+    """The argparse parser of the ``bikegen`` command."""
+    ap = _Parser(prog="bikegen", description="Bicycle dynamics from generated kernels: the "
+                 "linearized Whipple bicycle's eigenvalues and stability, the nonlinear model's "
+                 "motion, the controller plant's loops.")
+    sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND",
+                            parser_class=_Parser)
+    s = sub.add_parser("bikes", help="list the bicycles known by name")
+    s.set_defaults(func=cmd_bikes)
+
+    s = sub.add_parser("boundaries", help="weave and capsize speeds and the stable range (m/s)")
+    s.add_argument("--bike", default="benchmark", help=BIKE_HELP)
+    s.set_defaults(func=cmd_boundaries)
+
+    s = sub.add_parser("eig", help="eigenvalues (1/s) versus speed, modes followed and named")
+    s.add_argument("--bike", default="benchmark", help=BIKE_HELP)
+    s.add_argument("--speeds", default="0:10:101", metavar="START:STOP:COUNT",
+                   help="speeds v (m/s), COUNT values from START to STOP; may be negative or "
+                        "descending (default: 0:10:101)")
+    s.add_argument("--vectors", action="store_true",
+                   help="also the eigenvectors' roll and steer components (mode shapes; "
+                        "default: off)")
+    s.add_argument("--plot", metavar="FILE", help="write the figure to FILE (.png, .pdf, .svg; "
+                   "default: none)")
+    s.add_argument("--csv", metavar="FILE", help="write the eigenvalues to FILE as CSV instead "
+                   "of printing them (default: none)")
+    s.set_defaults(func=cmd_eig)
+
+    s = sub.add_parser("sensitivity", help="ranked sensitivities of the weave and capsize speeds")
+    s.add_argument("--bike", default="benchmark", help=BIKE_HELP)
+    s.add_argument("--by", choices=("weave", "capsize", "max"), default="weave",
+                   help="rank by the elasticity of this boundary speed, or the larger of the "
+                        "two (default: weave)")
+    s.add_argument("--top", type=_integer, metavar="N",
+                   help="show the N largest only (default: all 26)")
+    s.set_defaults(func=cmd_sensitivity)
+
+    s = sub.add_parser("map", help="stability map over two parameters")
+    s.add_argument("--bike", default="benchmark", help=BIKE_HELP + "; the base design")
+    s.add_argument("--vary", action="append", default=[], metavar="NAME=START:STOP:COUNT",
+                   help="a parameter to vary (give two, in the parameter's unit, e.g. "
+                        "c=-0.05:0.2:200 in m; no default)")
+    s.add_argument("--vmax", type=_finite, default=10.0, metavar="M_PER_S",
+                   help="speeds considered: 0 < v < VMAX, m/s (default: 10)")
+    s.add_argument("--plot", metavar="FILE", help="write the map to FILE (default: none)")
+    s.add_argument("--csv", metavar="FILE", help="write the widths to FILE (rows: the second "
+                   "parameter; default: none)")
+    s.set_defaults(func=cmd_map)
+
+    d = {k: v for _, opts in SIMULATE_MODELS.values() for k, v in opts.items()}
+    rock = SIMULATE_MODELS["rocking"][1]
+    s = sub.add_parser("simulate", help="the nonlinear bicycle released upright, or the rocking "
+                       "plant loops")
+    s.add_argument("--model", choices=tuple(SIMULATE_MODELS), default="whipple",
+                   help="whipple: the nonlinear Whipple bicycle; rocking: the Chidzonga & "
+                        "Eitelberg plant's Sec. 4 loop at zero speed (default: whipple)")
+    s.add_argument("--bike", help=BIKE_HELP + " [whipple]")
+    s.add_argument("--speed", type=_finite, metavar="M_PER_S",
+                   help=f"forward speed, m/s; negative rides backward (default: {d['speed']:g}) "
+                        "[whipple]")
+    s.add_argument("--roll", type=_finite, metavar="RAD",
+                   help=f"initial roll angle, rad (default: {d['roll']:g}) [whipple]")
+    s.add_argument("--roll-rate", type=_finite, metavar="RAD_PER_S",
+                   help=f"initial roll rate, rad/s (default: {d['roll_rate']:g}) [whipple]")
+    s.add_argument("--duration", type=_finite, metavar="S",
+                   help=f"simulated time, s (default: {SIMULATE_MODELS['whipple'][1]['duration']:g}"
+                        f" for whipple, {rock['duration']:g} for rocking)")
+    s.add_argument("--amplitude", type=_finite, metavar="M_PER_S",
+                   help="amplitude A of the square-wave speed reference, m/s: it swings "
+                        f"between +A and -A (default: {rock['amplitude']:g}) [rocking]")
+    s.add_argument("--plot", metavar="FILE", help="write the figure to FILE (default: none)")
+    s.add_argument("--csv", metavar="FILE", help="write the trajectory to FILE as CSV, up to a "
+                   "fall (default: none)")
+    s.set_defaults(func=cmd_simulate)
+
+    s = sub.add_parser("claims", help="summary of the claims ledger")
+    s.add_argument("--verdict", choices=verdict_words(), metavar="WORD",
+                   help="also list the claims with this verdict, one of: "
+                        + ", ".join(verdict_words()) + " (default: none)")
+    s.set_defaults(func=cmd_claims)
+    return ap
+
+
+_NEGATIVE = re.compile(r"^-[0-9.]")
+
+
+def _join_negative_values(parser, argv):
+    """``--speeds -5:5:3`` as ``--speeds=-5:5:3``: argparse takes a value starting with '-' for
+    an option unless it is a plain negative number."""
+    takes_value = set()
+    actions = list(parser._actions)
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for sp in action.choices.values():
+                actions += sp._actions
+    for action in actions:
+        if action.option_strings and action.nargs is None and action.const is None:
+            takes_value.update(o for o in action.option_strings if o.startswith("--"))
+    out, i = [], 0
+    while i < len(argv):
+        arg = argv[i]
+        if arg in takes_value and i + 1 < len(argv) and _NEGATIVE.match(argv[i + 1]):
+            out.append(f"{arg}={argv[i + 1]}")
+            i += 2
+            continue
+        out.append(arg)
+        i += 1
+    return out
+
+
+def _warning_line(message, category, filename, lineno, file=None, line=None):
+    """Warnings as one line each: ``bikegen: warning: ...``."""
+    stream = file if file is not None else sys.stderr
+    text = " ".join(str(message).split())
     try:
-        args.func(args)
-    except UserError as exc:
-        print(f"bikegen: error: {exc}", file=sys.stderr)
-        return 2
-    except (ValueError, TypeError) as exc:   # invalid parameter values, e.g. from a file
-        print(f"bikegen: error: {exc}", file=sys.stderr)
-        return 2
+        stream.write(f"bikegen: warning: {text}\n")
+    except OSError:                                # pragma: no cover - stderr closed
+        pass
+
+
+def main(argv=None):
+    """Entry point of the ``bikegen`` console script; returns the exit status (2 for
+    mistakes, with a one-line message; 0 for results, a fall included)."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    with warnings.catch_warnings():
+        warnings.simplefilter("default")
+        warnings.showwarning = _warning_line
+        try:
+            parser = build_parser()
+            args = parser.parse_args(_join_negative_values(parser, argv))
+        except SystemExit as exc:                  # --help, or an argparse error (printed)
+            return exc.code if isinstance(exc.code, int) else 2
+        try:
+            args.func(args)
+        except UserError as exc:
+            print(f"bikegen {args.command}: error: {exc}", file=sys.stderr)
+            return 2
+        except (ValueError, TypeError, OSError, RuntimeError) as exc:
+            # invalid parameter values (a file's), kernels that fail on a design
+            print(f"bikegen {args.command}: error: {' '.join(str(exc).split())}",
+                  file=sys.stderr)
+            return 2
+        except KeyboardInterrupt:
+            print("bikegen: interrupted", file=sys.stderr)
+            return 130
     return 0
 
 

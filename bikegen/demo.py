@@ -13,7 +13,7 @@ def main(argv=None):
     ap.add_argument("--out", default="out", help="folder for the figures (default: out)")
     args = ap.parse_args(argv)
     from bikegen import whipple
-    from . import plots
+    from . import modes, plots
 
     p = whipple.benchmark_parameters()
     b = whipple.boundaries(p)
@@ -24,19 +24,22 @@ def main(argv=None):
     for lo, hi in b["stable"]:
         print(f"  self-stable for {lo:.6f} < v < {hi:.6f} m/s")
     speeds = np.linspace(0, 10, 1001)
-    eig = whipple.eigenvalues(p, speeds)
+    eig, names = modes.follow(lambda v: whipple.eigenvalues(p, v), speeds)
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     path = out / "benchmark_eigenvalues.png"
     plots.eigenvalues_vs_speed(speeds, eig, b, title="Benchmark bicycle: eigenvalues vs speed",
-                               path=path)
+                               path=path, names=names)
     print(f"  figure: {path}")
 
     from . import whipple_nonlinear
     path = out / "benchmark_release.png"
-    whipple_nonlinear.release_figure(path)
-    print("Nonlinear model: released with a roll-rate perturbation at 5 m/s (self-stable) and "
-          "3 m/s (weave unstable)")
+    runs = whipple_nonlinear.release((5.0, 3.0), roll_rate=0.5, duration=10.0)
+    whipple_nonlinear.release_figure(path, speeds=tuple(runs), trajectories=runs)
+    print("Nonlinear model: released with a roll-rate perturbation of 0.5 rad/s")
+    for v, traj in runs.items():
+        print(f"  at {v:g} m/s: " + (traj.fall.describe() if traj.fall else
+                                     f"upright after {traj.t[-1]:g} s"))
     print(f"  figure: {path}")
 
     from . import rocking

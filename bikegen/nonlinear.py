@@ -17,8 +17,14 @@ whose condition number exceeds 1 / (n eps) is singular).
 Integration: state y = (q, u_ind); every right-hand-side evaluation first re-solves the pitch
 (the spec's ``coordinates.pitch``) from the others by Newton's method (started at its value in
 y), so h(q) = 0 holds to machine precision and y only carries the Newton start.
+
+A fall (:data:`FALL_LIMITS`, one definition for the Python API, the command line and the demo):
+|roll| beyond 60 deg, |steer| beyond 90 deg, or the contact geometry having no solution (the
+pitch's Newton method does not converge: the front wheel cannot touch the ground). It is a
+result, not an error: :meth:`NonlinearModel.simulate` ends there and reports it.
 """
 
+import math
 import typing
 
 import numpy as np
@@ -36,32 +42,77 @@ BATCH_CHUNK = 1 << 14
 class BatchTrajectory(typing.NamedTuple):
     """Result of :meth:`NonlinearModel.simulate_many` for a batch of shape S: t (nt,) s,
     q (S + (nt, 8)), u (S + (nt, 8)); stats: dict of arrays of shape S (accepted, rejected,
-    evaluations, rows = output rows computed); status (S): 0, or the error code of a trajectory
-    that failed (its rows from ``rows`` on are NaN)."""
+    evaluations, rows = output rows kept); status (S): 0, or the error code of a trajectory
+    that failed (its rows from ``rows`` on are NaN); fall: dict of arrays of shape S, t (s,
+    NaN where the bicycle did not fall) and cause ('' where it did not), as :class:`Fall`
+    (its rows after the fall are NaN)."""
 
     t: np.ndarray
     q: np.ndarray
     u: np.ndarray
     stats: dict
     status: np.ndarray
+    fall: typing.Optional[dict] = None
+
+
+#: The fall of a bicycle (rad): |roll| or |steer| beyond these limits; the contact geometry
+#: having no solution is a fall too (cause 'contact').
+FALL_LIMITS = {"roll": math.radians(60.0), "steer": math.radians(90.0)}
+#: Events of :meth:`NonlinearModel.simulate` are located to this time (s, relative to max(1, |t|)).
+FALL_TIME_TOLERANCE = 1e-9
+ON_FALL = ("stop", "raise", "ignore")
 
 
 class KernelError(RuntimeError):
     """A kernel failed on valid input (singular system, no convergence, step size).
     From :meth:`NonlinearModel.simulate`, ``trajectory`` holds the output rows computed before
-    the failure (a :class:`Trajectory`, possibly empty), e.g. up to a bicycle's fall."""
+    the failure (a :class:`Trajectory`, possibly empty)."""
 
     trajectory = None
 
 
+class ContactError(KernelError):
+    """The pitch's Newton method did not converge: the contact geometry has no solution."""
+
+
+class Fall(typing.NamedTuple):
+    """A fall (module docstring): time t (s, located by bisection between the output times to
+    FALL_TIME_TOLERANCE), cause ('roll', 'steer' or 'contact'), and the last state before it,
+    q (8,) and u (8,) (within the tolerance of t; NaN speeds for a fall at the start whose
+    contact has no solution)."""
+
+    t: float
+    cause: str
+    q: np.ndarray
+    u: np.ndarray
+
+    def describe(self):
+        """'falls at t = 1.73 s (|roll| beyond 60 deg)': the wording of the CLI and the demo."""
+        why = {"roll": f"|roll| beyond {math.degrees(FALL_LIMITS['roll']):g} deg",
+               "steer": f"|steer| beyond {math.degrees(FALL_LIMITS['steer']):g} deg",
+               "contact": "the front wheel can no longer touch the ground"}[self.cause]
+        return f"falls at t = {self.t:.2f} s ({why})"
+
+
+class FallError(RuntimeError):
+    """Raised by :meth:`NonlinearModel.simulate` with ``on_fall='raise'``: ``fall`` (a
+    :class:`Fall`) and ``trajectory`` (the rows up to it)."""
+
+    def __init__(self, fall, trajectory):
+        super().__init__(f"simulate: the bicycle {fall.describe()}")
+        self.fall, self.trajectory = fall, trajectory
+
+
 class Trajectory(typing.NamedTuple):
     """Result of :meth:`NonlinearModel.simulate`: t (nt,) s, q (nt, 8), u (nt, 8) (all eight
-    speeds), stats: dict with accepted, rejected, evaluations."""
+    speeds), stats: dict with accepted, rejected, evaluations; fall: None, or the
+    :class:`Fall` that ended the motion (then t, q, u hold the output rows up to it)."""
 
     t: np.ndarray
     q: np.ndarray
     u: np.ndarray
     stats: dict
+    fall: typing.Optional[Fall] = None
 
 
 _p = _clib.address
@@ -138,6 +189,7 @@ class NonlinearModel(_spec.ModelParameters):
         self.kernels = _clib.Kernels.from_spec(part, failure=KernelError,
                                                probe="state_derivatives")
         self._nonfinite = self.kernels.code("NONFINITE")
+        self._contact = self.kernels.code("CONVERGENCE")     # the pitch's Newton method
         self.backend = self.kernels.backend
         self._c = self.kernels.function
         self._check = self.kernels.check
@@ -240,7 +292,7 @@ class NonlinearModel(_spec.ModelParameters):
             active[idx[done]] = False
             if not active.any():
                 return q
-        raise KernelError("pitch: Newton's method did not converge in 50 iterations")
+        raise ContactError("pitch: Newton's method did not converge in 50 iterations")
 
     @staticmethod
     def _solve(a, b, what):
@@ -465,7 +517,8 @@ class NonlinearModel(_spec.ModelParameters):
 
     # -- simulation -------------------------------------------------------------------------
     def simulate(self, p, q0, u_ind0, t, torques=None, method="rk45", rtol=1e-9, atol=1e-12,
-                 max_step=np.inf, first_step=None, dt=None, max_steps=1000000, backend=None):
+                 max_step=np.inf, first_step=None, dt=None, max_steps=1000000, backend=None,
+                 on_fall="stop"):
         """Integrate the motion of one design from q0 (8,), u_ind0 = (u4, u6, u7) (3,), reporting at
         the strictly increasing times t (s, t[0] the initial time).
 
@@ -477,10 +530,21 @@ class NonlinearModel(_spec.ModelParameters):
         integrate entirely in C (C backend); a callable, or the numpy backend, runs the same
         integrator in Python around the kernels' right-hand side.
 
+        A fall (module docstring, :data:`FALL_LIMITS`) ends the motion: with ``on_fall='stop'``
+        (default) the result holds the output rows up to it and reports it as ``fall`` (a
+        :class:`Fall`: its time, located by bisection between the two output times around it,
+        its cause and the last state); ``'raise'`` raises :class:`FallError` instead;
+        ``'ignore'`` integrates on (a contact that has no solution then raises KernelError).
+        A fall is detected at the output times (and by the contact between them).
+
         Returns a :class:`bikegen.nonlinear.Trajectory`: t (nt,), q (nt, 8), u (nt, 8), stats
-        (accepted, rejected steps, right-hand-side evaluations).
+        (accepted, rejected steps, right-hand-side evaluations, those locating a fall included),
+        fall (None when the bicycle did not fall).
         """
         backend = self.backend(backend)
+        if on_fall not in ON_FALL:
+            raise ValueError(f"on_fall: expected one of {', '.join(map(repr, ON_FALL))}, "
+                             f"got {on_fall!r}")
         P = self._validate(p)
         if P.shape != ():
             raise ValueError(f"parameters: simulate takes one design, got shape {P.shape}")
@@ -502,28 +566,67 @@ class NonlinearModel(_spec.ModelParameters):
                 raise ValueError(f"torques: expected shape ({nT},) or a callable, got "
                                  f"{constant.shape}")
         pt = np.ascontiguousarray(P.table[:1])
+        forcing = constant if constant is not None else torques
+
+        def run(times, qa, ua):
+            return self._run(pt, qa, ua, times, forcing, options, backend)
+
+        traj, error = run(t, q0, u_ind0)
+        if on_fall == "ignore":
+            if error is not None:
+                raise error
+            return traj
+        fall = self._find_fall(t, q0, traj, error, run)
+        if fall is None:
+            if error is not None:
+                raise error
+            return traj
+        rows = int(np.searchsorted(traj.t, fall.t, side="right"))   # the rows up to the fall
+        result = Trajectory(traj.t[:rows], traj.q[:rows], traj.u[:rows], traj.stats, fall)
+        if on_fall == "raise":
+            raise FallError(fall, result)
+        return result
+
+    def fallen(self, q):
+        """The cause of a fall ('roll' or 'steer', :data:`FALL_LIMITS`) at each configuration
+        q (..., 8), '' where upright: an array of str of shape (...)."""
+        q = np.asarray(q, dtype=float)
+        roll = np.abs(q[..., self.roll]) > FALL_LIMITS["roll"]
+        steer = np.abs(q[..., self.steer]) > FALL_LIMITS["steer"]
+        return np.where(roll, "roll", np.where(steer, "steer", ""))
+
+    def _run(self, pt, q0, u_ind0, t, forcing, options, backend):
+        """One integration (the checked arguments of :meth:`simulate`; ``forcing`` constant
+        torques (3,) or a callable): (Trajectory of the rows computed, None or the KernelError
+        that stopped it)."""
+        nq = self.nq
         nt = t.size
-        if constant is not None and backend == "c":
+        if not callable(forcing) and backend == "c":
             q = np.empty((nt, nq))
             u = np.empty((nt, nq))
             stats = np.zeros(4, dtype=np.int64)
-            t_c, q0_c, u0_c = (np.ascontiguousarray(x) for x in (t, q0, u_ind0))
-            torques_c = np.ascontiguousarray(constant)
+            t_c, q0_c, u0_c = (np.ascontiguousarray(x, dtype=np.float64) for x in (t, q0, u_ind0))
+            torques_c = np.ascontiguousarray(forcing)
             rc = self._c("simulate")(
                 _p(pt), _p(q0_c), _p(u0_c), _p(torques_c), options[0], nt, _p(t_c),
                 *options[1:], _p(q), _p(u), _p(stats))
             info = {"accepted": int(stats[0]), "rejected": int(stats[1]),
                     "evaluations": int(stats[2])}
-            if rc != 0:
-                rows = int(stats[3])
-                reached = f" (integrated up to t = {float(t[rows - 1])!r})" if rows else ""
-                try:
-                    self._check(rc, "simulate" + reached)
-                except KernelError as exc:
-                    exc.trajectory = Trajectory(t[:rows].copy(), q[:rows], u[:rows], info)
-                    raise
-            return Trajectory(t.copy(), q, u, info)
-        rhs = self._rhs(pt, backend, constant if constant is not None else torques)
+            if rc == 0:
+                return Trajectory(t.copy(), q, u, info), None
+            rows = int(stats[3])
+            reached = f" (integrated up to t = {float(t[rows - 1])!r})" if rows else ""
+            error = None
+            try:
+                self._check(rc, "simulate" + reached)
+            except KernelError as exc:
+                error = exc
+                if rc == self._contact:
+                    error = ContactError(str(exc))
+            traj = Trajectory(t[:rows].copy(), q[:rows], u[:rows], info)
+            error.trajectory = traj
+            return traj, error
+        rhs = self._rhs(pt, backend, forcing)
         q, u = np.empty((nt, nq)), np.empty((nt, nq))
         progress = {"rows": 0, "accepted": 0, "rejected": 0, "evaluations": 0}
         try:
@@ -533,13 +636,50 @@ class NonlinearModel(_spec.ModelParameters):
         except KernelError as exc:
             rows = progress.pop("rows")
             exc.trajectory = Trajectory(t[:rows].copy(), q[:rows], u[:rows], progress)
-            raise
+            return exc.trajectory, exc
         progress.pop("rows")
-        return Trajectory(t.copy(), q, u, progress)
+        return Trajectory(t.copy(), q, u, progress), None
+
+    def _find_fall(self, t, q0, traj, error, run):
+        """The first fall of an integration (``traj``, ``error`` from :meth:`_run` at the
+        output times ``t``), located by bisection with ``run(times, q, u_ind)``; None when the
+        bicycle did not fall. Errors after a fall do not matter (the motion ended there)."""
+        causes = self.fallen(traj.q)
+        fallen = np.flatnonzero(causes != "")
+        if fallen.size:
+            j, cause = int(fallen[0]), str(causes[fallen[0]])
+        elif isinstance(error, ContactError):
+            j, cause = traj.t.size, "contact"
+        else:
+            return None
+        stats = traj.stats
+        if j == 0:                                       # fallen at the start
+            q = traj.q[0] if traj.t.size else q0.copy()
+            u = traj.u[0] if traj.t.size else np.full(self.nq, np.nan)
+            return Fall(float(t[0]), cause, q.copy(), u.copy())
+        ta, qa, ua = float(t[j - 1]), traj.q[j - 1].copy(), traj.u[j - 1].copy()
+        tb = float(t[j])
+        tol = FALL_TIME_TOLERANCE * max(1.0, abs(tb))
+        while tb - ta > tol:
+            tm = 0.5 * (ta + tb)
+            if not ta < tm < tb:
+                break
+            sub, err = run(np.array([ta, tm]), qa, ua[self._ind])
+            for k in ("accepted", "rejected", "evaluations"):
+                stats[k] += sub.stats[k]
+            if isinstance(err, ContactError):
+                tb, cause = tm, "contact"
+            elif err is not None:         # the equations degenerate on the way down (e.g. a
+                tb = tm                   # singular system at steer 90 deg): fallen by tm
+            elif self.fallen(sub.q[1]) != "":
+                tb, cause = tm, str(self.fallen(sub.q[1]))
+            else:
+                ta, qa, ua = tm, sub.q[1].copy(), sub.u[1].copy()
+        return Fall(ta, cause, qa, ua)
 
     def simulate_many(self, p, q0, u_ind0, t, torques=None, method="rk45", rtol=1e-9,
                       atol=1e-12, max_step=np.inf, first_step=None, dt=None, max_steps=1000000,
-                      on_error="raise", backend=None):
+                      on_error="raise", backend=None, on_fall="stop"):
         """:func:`simulate` for a batch: designs p, initial states q0 (..., 8), u_ind0 (..., 3) and
         constant torques (..., 3) broadcast to a batch shape S, each trajectory integrated in C
         (the same kernel as :func:`simulate`, bit for bit), the batch spread over
@@ -550,12 +690,17 @@ class NonlinearModel(_spec.ModelParameters):
         (max_steps reached, step size too small, singular system); its rows from stats['rows'] on
         are NaN. ``on_error='raise'`` (default) raises for the first failed trajectory after all
         have run, with the whole result as the exception's ``batch``; ``'nan'`` returns it.
+        A fall ends a trajectory as in :func:`simulate` (``on_fall='stop'``, default: reported
+        in ``fall``, located by bisection, status 0, rows after it NaN; ``'ignore'``: not
+        looked for).
         """
         if self.backend(backend) != "c":
             raise RuntimeError("simulate_many() needs the compiled kernels; loop over "
                                "simulate() with the numpy backend instead")
         if on_error not in ("raise", "nan"):
             raise ValueError(f"on_error: expected 'raise' or 'nan', got {on_error!r}")
+        if on_fall not in ("stop", "ignore"):
+            raise ValueError(f"on_fall: expected 'stop' or 'ignore', got {on_fall!r}")
         if callable(torques):
             raise TypeError(f"torques: simulate_many takes constant torques (..., {self.nT}); use "
                             "simulate() for torques that depend on t, q, u")
@@ -583,11 +728,14 @@ class NonlinearModel(_spec.ModelParameters):
 
         # one trajectory is milliseconds of work: chunks of a few trajectories per thread
         _parallel.run(n, work, max_chunk=64, min_chunk=1)
+        fall = {"t": np.full(n, np.nan), "cause": np.full(n, "", dtype="<U7")}
+        if on_fall == "stop":
+            self._batch_falls(t, pt, q0s, tq, options, q, u, stats, status, fall)
         result = BatchTrajectory(
             t.copy(), q.reshape(shape + (nt, nq)), u.reshape(shape + (nt, nq)),
             {"accepted": stats[:, 0].reshape(shape), "rejected": stats[:, 1].reshape(shape),
              "evaluations": stats[:, 2].reshape(shape), "rows": stats[:, 3].reshape(shape)},
-            status.reshape(shape))
+            status.reshape(shape), {k: v.reshape(shape) for k, v in fall.items()})
         bad = np.flatnonzero(status)
         if bad.size and on_error == "raise":
             i = int(bad[0])
@@ -599,6 +747,36 @@ class NonlinearModel(_spec.ModelParameters):
                 exc.batch = result
                 raise
         return result
+
+    def _batch_falls(self, t, pt, q0s, tq, options, q, u, stats, status, fall):
+        """Falls of the trajectories of :meth:`simulate_many` (in place): located as in
+        :meth:`simulate`, reported in ``fall``, later rows NaN, status 0."""
+        for i in range(status.size):
+            rows = int(stats[i, 3])
+            if status[i] != self._contact and not (self.fallen(q[i, :rows]) != "").any():
+                continue
+            pi = pt[i if pt.shape[0] > 1 else 0][None, :]
+            ti = tq[i if tq.shape[0] > 1 else 0]
+            info = {"accepted": 0, "rejected": 0, "evaluations": 0}
+            traj = Trajectory(t[:rows], q[i, :rows], u[i, :rows], info)
+            error = (None if status[i] == 0 else
+                     ContactError("") if status[i] == self._contact else KernelError(""))
+
+            def run(times, qa, ua, pi=pi, ti=ti):
+                return self._run(pi, qa, ua, times, ti, options, "c")
+
+            found = self._find_fall(t, q0s[i], traj, error, run)
+            if found is None:
+                continue
+            keep = int(np.searchsorted(t[:rows], found.t, side="right"))
+            q[i, keep:] = np.nan
+            u[i, keep:] = np.nan
+            stats[i, 0] += info["accepted"]
+            stats[i, 1] += info["rejected"]
+            stats[i, 2] += info["evaluations"]
+            stats[i, 3] = keep
+            status[i] = 0
+            fall["t"][i], fall["cause"][i] = found.t, found.cause
 
     def _rhs(self, pt, backend, torques):
         """f(t, y) -> (y', q, u) for the integrator (module docstring)."""

@@ -329,15 +329,68 @@ def rule_mask(table, names, rules):
 
 _LINE = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*=\s*(\S+?)\s*(?:\+/-\s*(\S+))?\s*$")
 
+#: Bodies BicycleParameters' files may give in parts: the front frame H as G and S (the
+#: ``Rigid`` file). Their keys are understood, not parameters; the parts' masses and mass
+#: centre must add up to H's (to SPLIT_TOLERANCE, relative to the mass and to the wheelbase).
+SPLIT_BODIES = {"H": ("G", "S")}
+SPLIT_TOLERANCE = 1e-6
+_BODY_KEYS = ("m{}", "x{}", "z{}", "I{}xx", "I{}xz", "I{}yy", "I{}zz")
 
-def load_parameters(path, names, uncertainties=False):
+
+def _split_keys(names):
+    keys = set()
+    for whole, parts in SPLIT_BODIES.items():
+        if f"m{whole}" in names:
+            keys.update(k.format(b) for b in parts for k in _BODY_KEYS)
+    return keys
+
+
+def _check_split(path, values, names):
+    """Warn when a body given in parts (SPLIT_BODIES) does not add up to the whole."""
+    for whole, parts in SPLIT_BODIES.items():
+        need = [f"{k}{b}" for b in (whole,) + parts for k in "mxz"]
+        if not all(k in values for k in need) or f"m{whole}" not in names:
+            continue
+        m = {b: values[f"m{b}"] for b in (whole,) + parts}
+        total = sum(m[b] for b in parts)
+        scale = abs(values["w"]) if "w" in values else 1.0
+        problems = []
+        if abs(total - m[whole]) > SPLIT_TOLERANCE * max(abs(m[whole]), 1e-300):
+            problems.append(f"m{parts[0]} + m{parts[1]} = {total:.12g} kg, m{whole} = "
+                            f"{m[whole]:.12g} kg")
+        if total != 0:
+            for axis in "xz":
+                centre = sum(m[b] * values[f"{axis}{b}"] for b in parts) / total
+                if abs(centre - values[f"{axis}{whole}"]) > SPLIT_TOLERANCE * scale:
+                    problems.append(f"their mass centre {axis} = {centre:.12g} m, "
+                                    f"{axis}{whole} = {values[f'{axis}{whole}']:.12g} m")
+        if problems:
+            _warn_caller(f"{path}: the parts {' and '.join(parts)} of body {whole} do not add "
+                         f"up to it: " + "; ".join(problems))
+
+
+def _at_line(path, lines, message):
+    """``path:line: message`` with the line of the first parameter the message names."""
+    best = None
+    for name, lineno in lines.items():
+        m = re.search(rf"(?<![A-Za-z0-9_]){re.escape(name)}(?![A-Za-z0-9_])", message)
+        if m and (best is None or m.start() < best[0]):
+            best = (m.start(), lineno)
+    return f"{path}:{best[1]}: {message}" if best else f"{path}: {message}"
+
+
+def load_parameters(path, names, uncertainties=False, checks=None):
     """Read a BicycleParameters-style file of ``name = value`` or ``name = value+/-u`` lines.
 
-    Blank lines and lines starting with '#' are skipped; names not in ``names`` are ignored.
-    Returns a dict name -> float, or (values, uncertainties) when ``uncertainties`` is true
-    (uncertainty 0.0 where none is given). Errors name the file and the line.
+    Blank lines and lines starting with '#' are skipped; names not in ``names`` are ignored
+    with one warning naming them and their lines (except the parts of a split body,
+    SPLIT_BODIES, which are checked to add up). With ``checks`` (the model's validity rules,
+    as for :func:`validate`) the values are validated here, and a failure names the file and
+    the line of the parameter. Returns a dict name -> float, or (values, uncertainties) when
+    ``uncertainties`` is true (uncertainty 0.0 where none is given). Errors name the file and
+    the line.
     """
-    values, uncs = {}, {}
+    values, uncs, lines = {}, {}, {}
     with open(path, encoding="utf-8") as fh:
         for lineno, raw in enumerate(fh, start=1):
             line = raw.strip()
@@ -358,11 +411,26 @@ def load_parameters(path, names, uncertainties=False):
                 raise ValueError(f"{path}:{lineno}: {name}: value must be finite")
             if name in values and name in names:
                 raise ValueError(f"{path}:{lineno}: {name} is given twice")
-            values[name], uncs[name] = fval, func
+            values[name], uncs[name], lines[name] = fval, func, lineno
     missing = [n for n in names if n not in values]
     if missing:
         raise ValueError(f"{path}: missing parameter(s): " + ", ".join(missing))
+    known = set(names) | _split_keys(names)
+    unknown = [k for k in values if k not in known]
+    if unknown:
+        _warn_caller(f"{path}: ignored unknown parameter(s): "
+                     + ", ".join(f"{k!r} (line {lines[k]})" for k in unknown))
+    _check_split(path, values, names)
     vals = {n: values[n] for n in names}
+    if checks is not None:
+        at = {n: lines[n] for n in names}
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            try:
+                validate(vals, tuple(names), checks)
+            except ValueError as exc:
+                raise ValueError(_at_line(path, at, str(exc))) from None
+        # warnings (measured inertias slightly off) are given where the values are used
     if uncertainties:
         return vals, {n: uncs[n] for n in names}
     return vals

@@ -88,33 +88,44 @@ def sec5_stable_speeds(p=None, k=SEC5_GAIN, jacobians=None, **kw):
 def rocking_figure(path, p=None, amplitudes=None, **kw):
     """Fig. 8 re-done on the nonlinear plant: tilt and speed against time for speed-reference
     amplitudes (default: 0.05 m/s, the paper's, and just below and above the measured loss
-    of stability). Writes ``path`` (any matplotlib format); returns the amplitudes drawn and
-    the measured instability amplitude."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    a_star = instability_amplitude(p, lo=0.0, hi=1.0, tol=1e-3)
+    of stability, which the title then gives). The tilt axis is fitted to the responses, the
+    speed references are drawn dotted. Writes ``path`` (any matplotlib format); returns the
+    amplitudes drawn and the measured instability amplitude (None when ``amplitudes`` are
+    given: it is not computed)."""
+    from matplotlib.lines import Line2D
+    from . import plots
+    plt = plots._pyplot()
+    a_star = None
     if amplitudes is None:
+        a_star = instability_amplitude(p, lo=0.0, hi=1.0, tol=1e-3)
         amplitudes = (FIG8["amplitude"], round(0.95 * a_star, 3), round(1.05 * a_star, 3))
     res = simulate_rocking(np.asarray(amplitudes, dtype=float), p, **kw)
     fig, (ax1, ax2) = plt.subplots(2, 1, sharex=True, figsize=(8, 6))
+    tilt_max, speed_max = 0.0, 0.0
     for j, amp in enumerate(res["amplitude"]):
         label = f"A = {amp:.3f} m/s" + ("" if res["stable"][j] else
                                          f" (falls at t = {res['t_fall'][j]:.1f} s)")
         after = res["t"] > res["t_fall"][j]              # the plant is frozen once fallen
         theta = np.where(after, np.nan, res["x"][:, j, 0])
         speed = np.where(after, np.nan, res["x"][:, j, 3])
+        tilt_max = max(tilt_max, float(np.nanmax(np.abs(np.degrees(theta)))))
+        speed_max = max(speed_max, float(np.nanmax(np.abs(speed))), float(abs(amp)))
         ax1.plot(res["t"], np.degrees(theta), label=label)
         ax2.plot(res["t"], speed, label=label)
         ax2.plot(res["t"], res["r"][:, j], ":", color=ax2.lines[-1].get_color(), lw=0.8)
     ax1.set_ylabel("tilt theta (deg)")
-    ax1.set_ylim(-30, 30)
+    ax1.set_ylim(-1.1 * tilt_max or -1.0, 1.1 * tilt_max or 1.0)
     ax2.set_ylabel("speed v_r (m/s)")
-    ax2.set_ylim(-0.6, 0.6)
+    ax2.set_ylim(-1.15 * speed_max or -1.0, 1.15 * speed_max or 1.0)
     ax2.set_xlabel("time (s)")
-    ax1.set_title(f"Rocking at v_re = 0, phi_e = pi/4 (Chidzonga & Eitelberg, Fig. 8); "
-                  f"loss of stability at A = {a_star:.3f} m/s", fontsize=9)
+    title = "Rocking at v_re = 0, phi_e = pi/4 (Chidzonga & Eitelberg, Fig. 8)"
+    if a_star is not None:
+        title += f"; loss of stability at A = {a_star:.3f} m/s"
+    ax1.set_title(title, fontsize=9)
     ax1.legend(fontsize=8)
+    ax2.legend(handles=[Line2D([], [], color="0.3", lw=1.2, label="speed v_r"),
+                        Line2D([], [], color="0.3", lw=0.8, ls=":",
+                               label="speed reference (square wave, +-A)")], fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)

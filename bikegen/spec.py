@@ -61,6 +61,8 @@ class ModelParameters:
 
     def __init__(self, spec):
         self.names = parameter_names(spec)
+        #: {parameter: unit}, e.g. {'c': 'm', 'lam': 'rad', ...}
+        self.units = {p["name"]: p["unit"] for p in spec["parameters"]}
         self._checks = _params.rule_checks(spec["rules"])
         self._nominal = {k: dict(v) for k, v in spec["nominal"].items()}
 
@@ -78,7 +80,10 @@ class ModelParameters:
     def load_parameters(self, path, uncertainties=False):
         """Parameters from a BicycleParameters-style ``name = value[+/-uncertainty]`` file.
 
-        Names that are not parameters of this model are ignored, missing ones are an error
-        naming the file. With ``uncertainties=True`` returns (values, uncertainties).
+        Names that are not parameters of this model are ignored (with a warning naming
+        them), missing ones are an error naming the file; the values are validated, an error
+        naming the file and line. With ``uncertainties=True`` returns (values,
+        uncertainties).
         """
-        return _params.load_parameters(path, self.names, uncertainties=uncertainties)
+        return _params.load_parameters(path, self.names, uncertainties=uncertainties,
+                                       checks=self._checks)

@@ -39,6 +39,11 @@ _EPS = np.finfo(float).eps
 PARAMETERS = _MODEL.names
 #: 0-based indices into q / u of the independent speeds u4, u6, u7, and of the dependent ones.
 INDEPENDENT = tuple(_MODEL.part["independent"])
+#: 0-based indices into q of the roll q4 and steer q7 angles.
+ROLL, STEER = _MODEL.roll, _MODEL.steer
+#: A fall: |roll| or |steer| beyond these limits (rad), or no solution of the contact geometry.
+FALL_LIMITS = _nl.FALL_LIMITS
+Fall, FallError = _nl.Fall, _nl.FallError
 DEPENDENT = tuple(_MODEL.part["dependent"])
 
 parameters = _MODEL.parameters
@@ -52,6 +57,7 @@ equations = _MODEL.equations
 holonomic = _MODEL.holonomic
 nonholonomic = _MODEL.nonholonomic
 energy = _MODEL.energy
+fallen = _MODEL.fallen
 simulate = _MODEL.simulate
 simulate_many = _MODEL.simulate_many
 
@@ -67,12 +73,26 @@ def moore_parameters(p):
     return _moore.moore_parameters(p)
 
 
-def release_figure(path=None, speeds=(5.0, 3.0), roll_rate=0.5, duration=10.0, backend=None):
+def release(speeds=(5.0, 3.0), roll_rate=0.5, duration=10.0, p=None, backend=None):
+    """The bicycle ``p`` (default: the benchmark) released upright and straight at each speed
+    (m/s, rear wheel rate u6 = -v / rR) with roll rate ``roll_rate`` (rad/s), no torques, for
+    ``duration`` s (rk45, rtol 1e-10, atol 1e-12, outputs every 10 ms): {speed: Trajectory},
+    each ending at its fall if it falls (its ``fall``)."""
+    p = parameters(benchmark_parameters() if p is None else p)
+    t = np.linspace(0.0, float(duration), int(round(float(duration) * 100)) + 1)
+    q0 = configuration(p, backend=backend)
+    rR = float(p["rR"])
+    return {float(v): simulate(p, q0, [roll_rate, -float(v) / rR, 0.0], t, rtol=1e-10,
+                               atol=1e-12, backend=backend) for v in speeds}
+
+
+def release_figure(path=None, speeds=(5.0, 3.0), roll_rate=0.5, duration=10.0, backend=None,
+                   trajectories=None):
     """Benchmark bicycle released upright at each speed with a roll-rate perturbation (rad/s):
     roll and steer versus time (see :func:`bikegen.plots.release_figure`)."""
     from . import plots
     return plots.release_figure(path, speeds=speeds, roll_rate=roll_rate, duration=duration,
-                                backend=backend)
+                                backend=backend, trajectories=trajectories)
 
 
 def steady_turn(p, roll, v, steer=None, backend=None):

@@ -2,7 +2,12 @@
 line and exit status 2."""
 
 import json
+import math
+import pathlib
 import random
+import re
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -76,7 +81,7 @@ def test_simulate_command(capsys, tmp_path):
     assert rc == 0
     data = np.loadtxt(csv, delimiter=",", skiprows=1)
     assert data.shape == (201, 17) and np.isfinite(data).all()
-    assert "final roll" in out
+    assert "final roll" in out and "falls" not in out
 
 
 def test_claims_command(capsys):
@@ -88,20 +93,6 @@ def test_claims_command(capsys):
     n_paper = sum(c["id"].startswith("paper:") for c in claims)
     line = [ln for ln in out.splitlines() if ln.startswith("paper")][0]
     assert int(line.split()[-1]) == n_paper
-
-
-@pytest.mark.parametrize("argv,words", [
-    (["boundaries", "--bike", "nosuchbike"], "unknown bicycle 'nosuchbike'"),
-    (["eig", "--speeds", "0:10"], "bad --speeds '0:10'"),
-    (["eig", "--speeds", "0:10:0"], "count must be at least 1"),
-    (["map", "--vary", "c=0:1:3"], "exactly two --vary"),
-    (["map", "--vary", "zz=0:1:3", "--vary", "c=0:1:3"], "unknown parameter 'zz'"),
-    (["simulate", "--duration", "-1"], "--duration must be positive"),
-])
-def test_user_mistakes_are_one_line(capsys, argv, words):
-    rc, out, err = run(capsys, *argv)
-    assert rc == 2
-    assert words in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
 
 
 def test_bad_parameter_file_is_one_line(capsys, tmp_path):
@@ -156,3 +147,388 @@ def test_eigenvalue_figure_curves_cross_zero_at_the_boundaries(tmp_path):
             found[label] = cross
     assert np.min(np.abs(found["weave"] - b["weave"][0])) <= 0.01
     assert np.min(np.abs(found["capsize"] - b["capsize"][0])) <= 0.01
+
+
+# -- the battery: every case of the first-hour review, through the entry point -------------------
+BENCH_FILE = pathlib.Path(__file__).resolve().parents[1] / "bikegen" / "data" / "bicycles"
+
+
+def one_line_error(rc, err, *words):
+    assert rc == 2, err
+    assert "Traceback" not in err and len(err.strip().splitlines()) == 1, err
+    for w in words:
+        assert w in err, (w, err)
+
+
+@pytest.mark.parametrize("argv,words", [
+    (["boundaries", "--bike", "nosuchbike"], ["--bike nosuchbike", "unknown bicycle 'nosuchbike'"]),
+    (["boundaries", "--bike", "/no/such/Bike.txt"], ["--bike /no/such/Bike.txt", "no such file"]),
+    (["eig", "--speeds", "0:10"], ["bad --speeds '0:10'"]),
+    (["eig", "--speeds", "0:10:0"], ["count must be at least 1"]),
+    (["eig", "--speeds", "0:inf:3"], ["--speeds", "finite"]),
+    (["map", "--vary", "c=0:1:3"], ["exactly two --vary"]),
+    (["map", "--vary", "zz=0:1:3", "--vary", "c=0:1:3"], ["unknown parameter 'zz'"]),
+    (["map", "--vary", "c=0:0.1:3", "--vary", "c=0.2:0.3:3"], ["--vary c is given twice"]),
+    (["map", "--vary", "c=0:0.1:3", "--vary", "lam=0.2:0.3:3", "--vmax", "0"],
+     ["--vmax must be positive"]),
+    (["map", "--vary", "c=0:0.1:3", "--vary", "lam=0.2:0.3:3", "--vmax", "-1"],
+     ["--vmax must be positive"]),
+    (["simulate", "--duration", "-1"], ["--duration must be positive"]),
+    (["simulate", "--duration", "1e9"], ["--duration must be at most"]),
+    (["simulate", "--speed", "nan"], ["argument --speed", "finite"]),
+    (["simulate", "--speed", "fast"], ["argument --speed", "'fast'"]),
+    (["simulate", "--amplitude", "0.1"], ["--amplitude does not apply to --model whipple"]),
+    (["simulate", "--model", "rocking", "--bike", "browser"],
+     ["--bike does not apply to --model rocking"]),
+    (["simulate", "--model", "rocking", "--speed", "3"], ["--speed does not apply"]),
+    (["simulate", "--model", "rocking", "--roll-rate", "3"], ["--roll-rate does not apply"]),
+    (["simulate", "--model", "rocking", "--amplitude", "-1"], ["--amplitude must be positive"]),
+    (["simulate", "--model", "rocking", "--amplitude", "0"], ["--amplitude must be positive"]),
+    (["simulate", "--model", "bicycle"], ["argument --model", "invalid choice"]),
+    (["claims", "--verdict", "nonsense"], ["argument --verdict", "invalid choice: 'nonsense'"]),
+    (["sensitivity", "--top", "0"], ["--top must be at least 1"]),
+    (["sensitivity", "--top", "two"], ["argument --top", "'two'"]),
+    (["simulate", "--plot", "/nonexistent/x.png"], ["--plot /nonexistent/x.png", "no such directory"]),
+    (["simulate", "--csv", "/nonexistent/x.csv"], ["--csv /nonexistent/x.csv", "no such directory"]),
+    (["eig", "--csv", "/nonexistent/x.csv"], ["--csv /nonexistent/x.csv"]),
+    (["map", "--vary", "c=0:0.1:3", "--vary", "lam=0.2:0.3:3", "--csv", "/nonexistent/m.csv"],
+     ["--csv /nonexistent/m.csv"]),
+    (["nosuchcommand"], ["invalid choice"]),
+    ([], ["required: COMMAND"]),
+])
+def test_user_mistakes_are_one_line(capsys, argv, words):
+    rc, out, err = run(capsys, *argv)
+    one_line_error(rc, err, *words)
+
+
+def test_an_output_that_is_a_directory_is_refused_before_any_work(capsys, tmp_path):
+    rc, out, err = run(capsys, "eig", "--csv", str(tmp_path))
+    one_line_error(rc, err, "is a directory")
+    assert out == ""
+
+
+@pytest.mark.skipif(not pathlib.Path("/dev/full").exists(), reason="needs /dev/full")
+def test_a_write_that_fails_names_the_option(capsys):
+    """A failure while writing (/dev/full: no space left) is one line naming the option."""
+    rc, out, err = run(capsys, "eig", "--csv", "/dev/full")
+    one_line_error(rc, err, "--csv /dev/full", "No space left")
+
+
+@pytest.mark.parametrize("speed,roll", [(3.0, 0.0), (0.0, 0.0), (2.0, 0.0), (-5.0, 0.0),
+                                        (5.0, 1.5)])
+def test_a_bicycle_that_falls_is_a_result(capsys, tmp_path, speed, roll):
+    """The README's unstable case and the other falls: exit 0, 'falls at t = ... s', the CSV
+    ends at the fall with the limit reached there (bikegen.nonlinear.FALL_LIMITS, to 1e-6
+    rad), and agrees with the Python API's Fall."""
+    from bikegen import whipple_nonlinear as wn
+    csv, png = tmp_path / "fall.csv", tmp_path / "fall.png"
+    rc, out, err = run(capsys, "simulate", "--speed", str(speed), "--roll", str(roll),
+                       "--csv", str(csv), "--plot", str(png))
+    assert rc == 0, err
+    p = wn.parameters(wn.benchmark_parameters())
+    traj = wn.simulate(p, wn.configuration(p, roll=roll), [0.5, -speed / p["rR"], 0.0],
+                       np.linspace(0.0, 10.0, 1001))
+    fall = traj.fall
+    assert fall is not None and f"falls at t = {fall.t:.2f} s" in out
+    data = np.loadtxt(csv, delimiter=",", skiprows=1, ndmin=2)
+    assert data[-1, 0] == pytest.approx(fall.t, abs=1e-12)
+    assert np.array_equal(data[:-1, 0], traj.t)
+    last = data[-1, 1:9]
+    if fall.t > 0:
+        reached = max(abs(last[wn.ROLL]) / wn.FALL_LIMITS["roll"],
+                      abs(last[wn.STEER]) / wn.FALL_LIMITS["steer"])
+        assert reached == pytest.approx(1.0, abs=1e-6) or fall.cause == "contact"
+    assert png.stat().st_size > 10_000
+
+
+def test_simulate_on_fall_options():
+    """simulate: 'stop' reports the fall in the result, 'raise' raises FallError with the same
+    fall and rows, 'ignore' integrates on until the contact has no solution (KernelError)."""
+    from bikegen import nonlinear, whipple_nonlinear as wn
+    p = wn.parameters(wn.benchmark_parameters())
+    q0, u0, t = wn.configuration(p), [0.5, -3.0 / p["rR"], 0.0], np.linspace(0, 10, 1001)
+    stop = wn.simulate(p, q0, u0, t)
+    with pytest.raises(wn.FallError) as info:
+        wn.simulate(p, q0, u0, t, on_fall="raise")
+    assert info.value.fall.t == stop.fall.t and np.array_equal(info.value.trajectory.q, stop.q)
+    with pytest.raises(nonlinear.KernelError) as kernel:
+        wn.simulate(p, q0, u0, t, on_fall="ignore")
+    ignored = kernel.value.trajectory
+    assert ignored.t[-1] > stop.fall.t                         # it integrated past the fall
+    assert np.array_equal(ignored.q[:len(stop.t)], stop.q)     # the same motion up to it
+    with pytest.raises(ValueError, match="on_fall"):
+        wn.simulate(p, q0, u0, t, on_fall="never")
+
+
+@pytest.mark.skipif(not __import__("bikegen.whipple_nonlinear").whipple_nonlinear.backend() == "c",
+                    reason="simulate_many is C only")
+def test_simulate_many_reports_the_same_falls_as_simulate():
+    from bikegen import whipple_nonlinear as wn
+    p = wn.parameters(wn.benchmark_parameters())
+    v = np.array([-2.0, 0.0, 3.0, 5.0])
+    ui = np.stack([np.full(4, 0.5), -v / p["rR"], np.zeros(4)], axis=-1)
+    t = np.linspace(0.0, 4.0, 401)
+    q0 = wn.configuration(p)
+    batch = wn.simulate_many(p, q0, ui, t)
+    assert (batch.status == 0).all()
+    for k in range(4):
+        one = wn.simulate(p, q0, ui[k], t)
+        rows = len(one.t)
+        assert np.array_equal(batch.q[k, :rows], one.q) and np.isnan(batch.q[k, rows:]).all()
+        if one.fall is None:
+            assert math.isnan(batch.fall["t"][k]) and batch.fall["cause"][k] == ""
+        else:
+            assert batch.fall["t"][k] == one.fall.t and batch.fall["cause"][k] == one.fall.cause
+
+
+def test_eig_labels_follow_the_modes_on_any_grid(capsys, tmp_path):
+    """Descending, negative and single-speed grids name the columns in the same order as a
+    sweep from 0 upward, each speed's values in the same column; at v < 0 the eigenvalues
+    are those at |v| negated (P(s, -v) = P(-s, v)), to 1e-9 relative."""
+    def table(spec):
+        csv = tmp_path / "e.csv"
+        rc, _, err = run(capsys, "eig", f"--speeds={spec}", "--csv", str(csv))
+        assert rc == 0, err
+        header = csv.read_text().splitlines()[0].split(",")
+        data = np.loadtxt(csv, delimiter=",", skiprows=1, ndmin=2)
+        z = data[:, 1:9:2] + 1j * data[:, 2:9:2]
+        return header, dict(zip(np.round(data[:, 0], 9), z))
+    up_header, up = table("0:10:11")
+    assert up_header[1::2] == ["weave_0_re", "weave_1_re", "capsize_2_re", "castering_3_re"]
+    for spec in ("10:0:11", "5:5:1", "2:8:4"):
+        header, rows = table(spec)
+        assert header == up_header
+        for v, z in rows.items():
+            np.testing.assert_allclose(z, up[v], rtol=1e-9, atol=1e-12)
+    header, rows = table("-5:5:3")
+    assert header == up_header
+    np.testing.assert_allclose(rows[-5.0], -up[5.0], rtol=1e-9)
+    assert rows[-5.0][2].real == pytest.approx(0.3228663, abs=1e-6)    # capsize, not weave
+    # typed without '=', as a user does
+    rc, out, err = run(capsys, "eig", "--speeds", "-5:5:3")
+    assert rc == 0 and "-5.0000" in out, err
+
+
+def test_csv_is_plain_decimal(capsys, tmp_path):
+    csv = tmp_path / "e.csv"
+    rc, _, _ = run(capsys, "eig", "--speeds", "0:0.05:6", "--csv", str(csv))
+    assert rc == 0
+    text = csv.read_text()
+    assert re.search(r"[eE][+-]\d", text) is None and "-0," not in text and "-0\n" not in text
+    assert [ln.split(",")[0] for ln in text.splitlines()[1:]] == \
+        ["0", "0.01", "0.02", "0.03", "0.04", "0.05"]
+    from bikegen.cli import number
+    for x in (0.1, -3.131643, 1e-17, 123456.789, -0.0):
+        assert float(number(x)) == x and "e" not in number(x)
+    assert number(-0.0) == "0"
+
+
+def test_map_writes_only_what_was_asked(capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    rc, out, err = run(capsys, "map", "--vary", "c=0:0.1:4", "--vary", "lam=0.2:0.4:3",
+                       "--csv", "m.csv")
+    assert rc == 0 and sorted(p.name for p in tmp_path.iterdir()) == ["m.csv"]
+    rc, out, err = run(capsys, "map", "--vary", "c=0:0.1:4", "--vary", "lam=0.2:0.4:3")
+    assert rc == 0 and sorted(p.name for p in tmp_path.iterdir()) == ["m.csv"]
+    assert "stable somewhere below 10 m/s" in out
+
+
+def test_plot_without_matplotlib_gives_a_command_that_works(capsys, tmp_path, monkeypatch):
+    """The hint installs the figures extra's requirement (read from the package metadata)
+    with this interpreter's pip; nothing is written and the work is not done."""
+    from bikegen import plots
+    monkeypatch.setattr(plots, "available", lambda: False)
+    monkeypatch.chdir(tmp_path)
+    rc, out, err = run(capsys, "map", "--vary", "c=0:0.1:4", "--vary", "lam=0.2:0.4:3",
+                       "--csv", "m.csv", "--plot", "m.png")
+    one_line_error(rc, err, "--plot needs matplotlib", sys.executable, "-m pip install",
+                   "matplotlib>=")
+    assert list(tmp_path.iterdir()) == [] and "[figures]" not in err
+
+
+def test_claims_verdicts_come_from_the_ledger(capsys):
+    from bikegen import cli, generated
+    ledger = json.loads((pathlib.Path(generated.__file__).parent / "claims.json").read_text())
+    words = [v["verdict"] for v in ledger["verdicts"]]
+    assert cli.verdict_words() == words
+    word = next(w for w in words if any(c["verdict"] == w for c in ledger["claims"]))
+    rc, out, err = run(capsys, "claims", "--verdict", word)
+    n = sum(c["verdict"] == word for c in ledger["claims"])
+    assert rc == 0 and f"{n} claim(s) with verdict {word!r}" in out
+
+
+def test_rocking_reports_and_writes(capsys, tmp_path):
+    csv = tmp_path / "r.csv"
+    rc, out, err = run(capsys, "simulate", "--model", "rocking", "--amplitude", "0.05",
+                       "--duration", "2", "--csv", str(csv))
+    assert rc == 0, err
+    assert "speed reference +/-0.05 m/s" in out and "+--" not in out
+    data = np.loadtxt(csv, delimiter=",", skiprows=1)
+    assert data[-1, 0] == pytest.approx(2.0) and np.abs(data[:, 5]).max() == pytest.approx(0.05)
+
+
+def test_parameter_files(capsys, tmp_path):
+    """An unknown key warns once naming it and its line; a split front frame that does not add
+    up warns; a negative mass names the file and line; every message is one line."""
+    base = (BENCH_FILE / "BrowserBenchmark.txt").read_text().splitlines()
+    f = tmp_path / "MyBikeBenchmark.txt"
+    f.write_text("\n".join(base + ["foo = 5"]) + "\n")
+    rc, out, err = run(capsys, "boundaries", "--bike", str(f))
+    assert rc == 0 and f"{f}: ignored unknown parameter(s): 'foo' (line {len(base) + 1})" in err
+    assert all(ln.startswith("bikegen: warning: ") for ln in err.strip().splitlines())
+    assert "UserWarning" not in err and "sys.exit" not in err
+    k = next(i for i, ln in enumerate(base) if ln.startswith("mB "))
+    bad = list(base)
+    bad[k] = "mB = -3"
+    f.write_text("\n".join(bad) + "\n")
+    rc, out, err = run(capsys, "boundaries", "--bike", str(f))
+    one_line_error(rc, err, f"{f}:{k + 1}:", "'mB'", "must be positive")
+    # the Rigid file's G and S add up to H: quiet; moved, they warn
+    rc, out, err = run(capsys, "boundaries", "--bike", "rigid")
+    assert rc == 0 and "warning" not in err
+    rigid = (BENCH_FILE / "RigidBenchmark.txt").read_text().splitlines()
+    rigid = ["mG = 3.5" if ln.startswith("mG ") else ln for ln in rigid]
+    f.write_text("\n".join(rigid) + "\n")
+    rc, out, err = run(capsys, "boundaries", "--bike", str(f))
+    assert rc == 0 and "the parts G and S of body H do not add up to it: mG + mS = 5.55 kg" in err
+
+
+def test_split_front_frame_of_the_rigid_file_adds_up():
+    """Independent check of the Rigid file: mG + mS = mH and the mass-weighted centre of G and
+    S is H's (to 1e-9 m), the condition under which the loader stays quiet."""
+    vals = {}
+    for ln in (BENCH_FILE / "RigidBenchmark.txt").read_text().splitlines():
+        k, v = ln.split("=")
+        vals[k.strip()] = float(v.split("+/-")[0])
+    assert vals["mG"] + vals["mS"] == pytest.approx(vals["mH"], abs=1e-12)
+    for axis in "xz":
+        c = (vals["mG"] * vals[f"{axis}G"] + vals["mS"] * vals[f"{axis}S"]) / vals["mH"]
+        assert c == pytest.approx(vals[f"{axis}H"], abs=1e-9)
+
+
+def test_every_option_says_what_it_does(capsys):
+    """--help of every command: each option has a help text with its default (and a unit
+    where it has one)."""
+    parser = cli.build_parser()
+    sub = next(a for a in parser._actions if a.__class__.__name__ == "_SubParsersAction")
+    for name, sp in sub.choices.items():
+        for action in sp._actions:
+            if not action.option_strings or action.option_strings == ["-h", "--help"]:
+                continue
+            assert action.help and "default" in action.help, (name, action.option_strings)
+    units = {"--speed": "m/s", "--roll": "rad", "--roll-rate": "rad/s", "--duration": " s",
+             "--amplitude": "m/s", "--vmax": "m/s", "--speeds": "m/s"}
+    for name, sp in sub.choices.items():
+        for action in sp._actions:
+            for o in action.option_strings:
+                if o in units:
+                    assert units[o] in action.help, (name, o)
+
+
+def test_eigenvalue_figure_title_and_units(tmp_path):
+    """A file given as --bike titles the figure by its bicycle name; boundary labels carry
+    units; the castering mode, leaving the frame, says where."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from bikegen import bicycles, plots, modes
+    path = str(BENCH_FILE / "BrowserBenchmark.txt")
+    assert bicycles.title(path) == "Browser" and bicycles.title("browser") == "browser"
+    p = whipple.benchmark_parameters()
+    speeds = np.linspace(0, 10, 201)
+    eig, names = modes.follow(lambda v: whipple.eigenvalues(p, v), speeds)
+    fig = plots.eigenvalues_vs_speed(speeds, eig, whipple.boundaries(p), names=names)
+    texts = [t.get_text() for t in fig.axes[0].texts]
+    assert any(t.startswith("weave speed 4.292 m/s") for t in texts)
+    assert any(t.startswith("capsize speed 6.024 m/s") for t in texts)
+    leaves = [t for t in texts if t.startswith("castering leaves the frame at")]
+    assert leaves and f"({eig[-1, 3].real:.1f} 1/s at 10 m/s)" in leaves[0]
+    plt.close(fig)
+
+
+def _readme_commands():
+    readme = (pathlib.Path(__file__).resolve().parents[1] / "README.md").read_text()
+    block = readme.split("## Command line", 1)[1].split("\n## ", 1)[0]
+    return [ln.split("#")[0].split() for ln in block.splitlines()
+            if ln.strip().startswith("bikegen ")]
+
+
+@pytest.mark.parametrize("argv", _readme_commands(), ids=lambda a: " ".join(a[1:3]))
+def test_readme_commands_run(capsys, tmp_path, monkeypatch, argv):
+    monkeypatch.chdir(tmp_path)
+    argv = [a for a in argv[1:] if a not in ("[--vectors]",)]
+    if "map" in argv:                           # the README's 200 x 200 grid, made smaller
+        argv = [re.sub(r":200$", ":20", a) for a in argv]
+    rc, out, err = run(capsys, *argv)
+    assert rc == 0, err
+    for option in ("--plot", "--csv"):
+        if option in argv:
+            assert (tmp_path / argv[argv.index(option) + 1]).stat().st_size > 0
+
+
+def test_the_console_script_itself(tmp_path):
+    """The installed entry point: a fall, a mistake, --help (exit codes, no traceback)."""
+    exe = pathlib.Path(sys.executable).with_name("bikegen")
+    if not exe.exists():
+        pytest.skip("the bikegen console script is not installed next to this interpreter")
+    def call(*argv):
+        return subprocess.run([str(exe), *argv], capture_output=True, text=True, cwd=tmp_path,
+                              timeout=300)
+    r = call("simulate", "--bike", "benchmark", "--speed", "3")
+    assert r.returncode == 0 and "falls at t = 1.66 s" in r.stdout and r.stderr == ""
+    r = call("simulate", "--plot", "/nonexistent/x.png")
+    assert r.returncode == 2 and "Traceback" not in r.stderr and len(r.stderr.splitlines()) == 1
+    r = call("boundaries", "--bike", "browser")
+    assert r.returncode == 0 and r.stderr.startswith("bikegen: warning: ") \
+        and len(r.stderr.splitlines()) == 1
+    r = call("--help")
+    assert r.returncode == 0 and "simulate" in r.stdout
+
+
+# -- random argument strings: exit 0 or 2, never a traceback --------------------------------------
+from hypothesis import HealthCheck, given, settings, strategies as st   # noqa: E402
+
+_VALUES = ["-1", "0", "0.2", "3", "nan", "inf", "x", "", "-5:5:3", "0:1:3", "3:3:1", "1:0:2",
+           "0:1", "0:1:0", "c=0:0.1:3", "lam=0.2:0.3:2", "zz=0:1:2", "c", "benchmark",
+           "browser", "rigid", "nosuch", "/no/such.txt", "rocking", "whipple", "weave", "max",
+           "holds", "typo", "-", "--", "=", "1e-300", "-0", "/nonexistent/f.png"]
+_OPTIONS = {
+    "bikes": [],
+    "boundaries": ["--bike"],
+    "eig": ["--bike", "--speeds", "--vectors"],
+    "sensitivity": ["--bike", "--by", "--top"],
+    "map": ["--bike", "--vary", "--vmax"],
+    "simulate": ["--model", "--bike", "--speed", "--roll", "--roll-rate", "--duration",
+                 "--amplitude"],
+    "claims": ["--verdict"],
+}
+_SAFE = {"map": ["--vary", "c=0:0.1:2", "--vary", "lam=0.2:0.3:2"], "simulate": ["--duration", "0.2"]}
+
+
+@st.composite
+def _argv(draw):
+    command = draw(st.sampled_from(sorted(_OPTIONS)))
+    tokens = draw(st.lists(st.one_of(st.sampled_from(_OPTIONS[command] + ["-h"]),
+                                     st.sampled_from(_VALUES),
+                                     st.text(max_size=6)), max_size=6))
+    return [command] + _SAFE.get(command, []) + tokens
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(argv=_argv())
+def test_random_arguments_exit_0_or_2_without_a_traceback(capsys, argv):
+    # the durations and grids drawn are short; map and simulate start from small ones
+    argv = [a for a in argv if "\x00" not in a]
+    if "--duration" in argv[3:] and argv[0] == "simulate":
+        i = len(argv) - 1 - argv[::-1].index("--duration")
+        if i + 1 < len(argv) and argv[i + 1] in ("3",):
+            argv[i + 1] = "0.3"
+    try:
+        rc = cli.main(argv)
+    except BaseException as exc:           # any escape is a failure: say which argv
+        raise AssertionError(f"{argv!r} raised {exc!r}") from exc
+    out = capsys.readouterr()
+    assert rc in (0, 2), (argv, rc, out.err)
+    assert "Traceback" not in out.err, argv
+    if rc == 2:
+        assert len(out.err.strip().splitlines()) == 1, (argv, out.err)

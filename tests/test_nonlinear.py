@@ -359,9 +359,8 @@ def test_callable_feedback_torque_changes_the_motion():
                       rtol=1e-8, atol=1e-10)
     assert np.abs(tr.q[:, 3]).max() < 0.1
     assert np.abs(tr.q[-10:, 3]).max() < 0.5 * np.abs(tr.q[:, 3]).max()
-    with pytest.raises(nonlinear.KernelError) as info:
-        wnl.simulate(BENCH, q0, u0, t)
-    assert info.value.trajectory.t[-1] < 5.0 and len(info.value.trajectory.t) > 5
+    free = wnl.simulate(BENCH, q0, u0, t)
+    assert free.fall is not None and free.t[-1] <= free.fall.t < 5.0 and len(free.t) > 5
 
 
 # -- steady turns ---------------------------------------------------------------------------------
