@@ -11,9 +11,16 @@ BUILD  := build/c
 
 all: test
 
-$(STAMP): pyproject.toml setup.py
+# two stages: the run time and figures (all `make demo` needs), then the derive and test
+# toolchains (make test, make derive)
+RUNTIME := $(VENV)/.bikegen-runtime-installed
+$(RUNTIME): pyproject.toml setup.py
 	$(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install -q --upgrade pip "setuptools>=68" wheel
+	$(PY) -m pip install -q --upgrade pip "setuptools>=77" wheel
+	$(PY) -m pip install -q -e '.[figures]'
+	touch $@
+
+$(STAMP): $(RUNTIME)
 	$(PY) -m pip install -q -e '.[derive,test,figures]'
 	touch $@
 
@@ -52,7 +59,8 @@ test-py: lib
 
 test: test-c test-py
 
-demo: lib
+demo: $(RUNTIME)
+	$(PY) setup.py -q build_ext --inplace
 	$(PY) -m bikegen.demo --out out
 
 BENCH_STAMP := $(VENV)/.bikegen-bench-installed

@@ -32,11 +32,18 @@ class UserError(Exception):
     """A mistake in the command line or its inputs: printed as one line, no traceback."""
 
 
+def _one_line(text):
+    """``text`` on one line: control characters (a line break typed into an argument) shown
+    escaped, runs of spaces kept."""
+    return re.sub(r"[\x00-\x1f\x7f]", lambda m: repr(m.group())[1:-1], str(text))
+
+
 class _Parser(argparse.ArgumentParser):
     """argparse with one-line errors (``bikegen eig: error: argument --speeds: ...``)."""
 
     def error(self, message):
-        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+        self.exit(2, f"{_one_line(self.prog)}: error: {_one_line(message)} "
+                     f"(see {self.prog} --help)\n")
 
 
 # -- values ------------------------------------------------------------------------------------
@@ -150,7 +157,7 @@ def _linear_model(args):
 def _bike(name):
     from . import bicycles
     try:
-        return bicycles.load(name)
+        return bicycles.load(name, check=True)
     except OSError as exc:
         raise UserError(f"--bike {name}: {exc.strerror or exc}") from None
     except ValueError as exc:
@@ -290,6 +297,7 @@ def cmd_map(args):
 def _simulate_whipple(args):
     """The nonlinear Whipple bicycle released upright: roll, steer, and its fall if it falls."""
     from bikegen import whipple_nonlinear as wn
+    from bikegen.nonlinear import KernelError
     _check_output(args.csv, "--csv")
     _check_output(args.plot, "--plot")
     plots = _figures(args)
@@ -303,7 +311,7 @@ def _simulate_whipple(args):
         t = np.array([0.0, args.duration])
     try:
         q0 = wn.configuration(p, roll=args.roll, steer=0.0)
-    except wn._nl.KernelError:
+    except KernelError:
         raise UserError(f"--roll {number(args.roll)}: the front wheel cannot touch the ground "
                         "at this roll angle") from None
     rR = float(p["rR"])
@@ -553,7 +561,7 @@ def _join_negative_values(parser, argv):
 def _warning_line(message, category, filename, lineno, file=None, line=None):
     """Warnings as one line each: ``bikegen: warning: ...``."""
     stream = file if file is not None else sys.stderr
-    text = " ".join(str(message).split())
+    text = _one_line(" ".join(str(message).split()))
     try:
         stream.write(f"bikegen: warning: {text}\n")
     except OSError:                                # pragma: no cover - stderr closed
@@ -575,11 +583,11 @@ def main(argv=None):
         try:
             args.func(args)
         except UserError as exc:
-            print(f"bikegen {args.command}: error: {exc}", file=sys.stderr)
+            print(f"bikegen {args.command}: error: {_one_line(exc)}", file=sys.stderr)
             return 2
         except (ValueError, TypeError, OSError, RuntimeError) as exc:
             # invalid parameter values (a file's), kernels that fail on a design
-            print(f"bikegen {args.command}: error: {' '.join(str(exc).split())}",
+            print(f"bikegen {args.command}: error: {_one_line(' '.join(str(exc).split()))}",
                   file=sys.stderr)
             return 2
         except KeyboardInterrupt:

@@ -77,13 +77,13 @@ class ModelParameters:
         dict."""
         return dict(self._nominal[name or next(iter(self._nominal))])
 
-    def load_parameters(self, path, uncertainties=False):
+    def load_parameters(self, path, uncertainties=False, check=False):
         """Parameters from a BicycleParameters-style ``name = value[+/-uncertainty]`` file.
 
         Names that are not parameters of this model are ignored (with a warning naming
-        them), missing ones are an error naming the file; the values are validated, an error
-        naming the file and line. With ``uncertainties=True`` returns (values,
-        uncertainties).
+        them), missing ones are an error naming the file. With ``check=True`` the values are
+        validated too, an invalid one naming the file and line (otherwise that is left to
+        their use). With ``uncertainties=True`` returns (values, uncertainties).
         """
         return _params.load_parameters(path, self.names, uncertainties=uncertainties,
-                                       checks=self._checks)
+                                       checks=self._checks if check else None)

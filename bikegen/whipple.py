@@ -56,11 +56,12 @@ def benchmark_parameters():
     return _MODEL.nominal("benchmark")
 
 
-def load_parameters(path, uncertainties=False):
+def load_parameters(path, uncertainties=False, check=False):
     """Parameters from a BicycleParameters ``<Name>Benchmark.txt`` file.
 
     Lines are ``name = value`` or ``name = value+/-uncertainty``; names that are not in
-    :data:`PARAMETERS` are ignored, missing ones are an error naming the file. With
+    :data:`PARAMETERS` are ignored with a warning, missing ones are an error naming the file;
+    ``check=True`` validates the values, an invalid one naming the file and line. With
     ``uncertainties=True`` returns (values, uncertainties).
     """
-    return _MODEL.load_parameters(path, uncertainties=uncertainties)
+    return _MODEL.load_parameters(path, uncertainties=uncertainties, check=check)

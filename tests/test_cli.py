@@ -514,7 +514,7 @@ def _argv(draw):
     return [command] + _SAFE.get(command, []) + tokens
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=int(__import__("os").environ.get("BIKEGEN_CLI_EXAMPLES", "60")), deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(argv=_argv())
 def test_random_arguments_exit_0_or_2_without_a_traceback(capsys, argv):
     # the durations and grids drawn are short; map and simulate start from small ones
