@@ -33,9 +33,9 @@ class UserError(Exception):
 
 
 def _one_line(text):
-    """``text`` on one line: control characters (a line break typed into an argument) shown
-    escaped, runs of spaces kept."""
-    return re.sub(r"[\x00-\x1f\x7f]", lambda m: repr(m.group())[1:-1], str(text))
+    """``text`` on one line: characters that are not printable (a line break typed into an
+    argument, U+0085, U+2028) shown escaped."""
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in str(text))
 
 
 class _Parser(argparse.ArgumentParser):

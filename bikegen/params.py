@@ -337,6 +337,29 @@ SPLIT_TOLERANCE = 1e-6
 _BODY_KEYS = ("m{}", "x{}", "z{}", "I{}xx", "I{}xz", "I{}yy", "I{}zz")
 
 
+#: Keys of BicycleParameters' files a model implies without naming them: a wheel's moment
+#: about its second in-plane axis equals the first (IRzz = IRxx), a body in the symmetry plane
+#: has y = 0. Understood (not unknown) when the model has the parameter they follow from;
+#: a value that differs (to SPLIT_TOLERANCE) warns.
+IMPLIED = {"IRzz": "IRxx", "IFzz": "IFxx", "yB": ("xB", 0.0), "yH": ("xH", 0.0),
+           "yR": ("rR", 0.0), "yF": ("rF", 0.0)}
+
+
+def _check_implied(path, values, names, lines):
+    known, off = set(), []
+    for key, rule in IMPLIED.items():
+        ref, want = (rule, values.get(rule)) if isinstance(rule, str) else rule
+        if ref not in names or key not in values:
+            continue
+        known.add(key)
+        if want is not None and abs(values[key] - want) > SPLIT_TOLERANCE * max(abs(want), 1.0):
+            off.append(f"{key} = {values[key]:.12g} (line {lines[key]}), the model takes "
+                       + (f"{rule} = {want:.12g}" if isinstance(rule, str) else f"{want:g}"))
+    if off:
+        _warn_caller(f"{path}: values the model cannot represent, ignored: " + "; ".join(off))
+    return known
+
+
 def _split_keys(names):
     keys = set()
     for whole, parts in SPLIT_BODIES.items():
@@ -415,7 +438,7 @@ def load_parameters(path, names, uncertainties=False, checks=None):
     missing = [n for n in names if n not in values]
     if missing:
         raise ValueError(f"{path}: missing parameter(s): " + ", ".join(missing))
-    known = set(names) | _split_keys(names)
+    known = set(names) | _split_keys(names) | _check_implied(path, values, names, lines)
     unknown = [k for k in values if k not in known]
     if unknown:
         _warn_caller(f"{path}: ignored unknown parameter(s): "

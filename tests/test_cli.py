@@ -383,6 +383,14 @@ def test_parameter_files(capsys, tmp_path):
     f.write_text("\n".join(bad) + "\n")
     rc, out, err = run(capsys, "boundaries", "--bike", str(f))
     one_line_error(rc, err, f"{f}:{k + 1}:", "'mB'", "must be positive")
+    # Silver's IRzz, IFzz, yB, yH are what the model implies: quiet; changed, they warn
+    rc, out, err = run(capsys, "boundaries", "--bike", "silver")
+    assert rc == 0 and err == ""
+    silver = (BENCH_FILE / "SilverBenchmark.txt").read_text().splitlines()
+    silver = ["yB = 0.01" if ln.startswith("yB ") else ln for ln in silver]
+    f.write_text("\n".join(silver) + "\n")
+    rc, out, err = run(capsys, "boundaries", "--bike", str(f))
+    assert rc == 0 and "values the model cannot represent, ignored: yB = 0.01" in err
     # the Rigid file's G and S add up to H: quiet; moved, they warn
     rc, out, err = run(capsys, "boundaries", "--bike", "rigid")
     assert rc == 0 and "warning" not in err
