@@ -540,3 +540,16 @@ def test_random_arguments_exit_0_or_2_without_a_traceback(capsys, argv):
     assert "Traceback" not in out.err, argv
     if rc == 2:
         assert len(out.err.strip().splitlines()) == 1, (argv, out.err)
+
+
+def test_readme_python_blocks_run_on_their_own(tmp_path):
+    """Each ```python block of the README runs by itself in a fresh interpreter; the fall it
+    prints is the one simulate reports."""
+    readme = (pathlib.Path(__file__).resolve().parents[1] / "README.md").read_text()
+    blocks = re.findall(r"```python\n(.*?)```", readme, re.S)
+    assert len(blocks) >= 2
+    for block in blocks:
+        r = subprocess.run([sys.executable, "-c", block], capture_output=True, text=True,
+                           cwd=tmp_path, timeout=600)
+        assert r.returncode == 0, r.stderr[-2000:]
+    assert "falls at t = 1.66 s" in r.stdout
