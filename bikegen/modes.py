@@ -7,6 +7,13 @@ and the other the castering mode (Meijaard et al. 2007, Sec. 4). Where all four 
 speed) the pair that later becomes the weave is the one the tracking carries there. Any number
 of eigenvalues per speed is followed (models with n degrees of freedom have 2n); the names are
 the Whipple bicycle's, given when there are four.
+
+:func:`follow` names the eigenvalues at any grid of speeds (descending, negative, a single
+speed) by that same rule applied to one reference sweep from 0 upward, so that a speed's labels
+and the column order do not depend on the grid: the reference runs from 0 to
+max(REFERENCE_TOP, |v|), through every |v| of the grid. At a negative speed the eigenvalues are
+those at |v| negated (P(s, -v) = P(-s, v): the same motions run backward in time), and they are
+named as those.
 """
 
 import functools
@@ -67,6 +74,57 @@ def label(tracked):
         a, b = sorted(real, key=lambda k: abs(last[k].real))
         names[a], names[b] = "capsize", "castering"
     return names
+
+
+#: The reference sweep of :func:`follow`: 0 to at least this speed (m/s), in REFERENCE_POINTS
+#: steps, extended (doubled, up to REFERENCE_DOUBLINGS times) until its top speed names the modes.
+REFERENCE_TOP = 10.0
+REFERENCE_POINTS = 1000
+REFERENCE_DOUBLINGS = 4
+#: Column order of :func:`follow` when the modes are named.
+ORDER = ("weave", "weave", "capsize", "castering")
+
+
+def _order(last, names):
+    """Column order putting the named modes in ORDER (the weave with the positive imaginary
+    part first); None when the names are not the benchmark's."""
+    if sorted(names) != sorted(ORDER):
+        return None
+    weave = sorted((k for k in range(len(names)) if names[k] == "weave"),
+                   key=lambda k: -last[k].imag)
+    return weave + [names.index("capsize"), names.index("castering")]
+
+
+def follow(eigenvalues, speeds):
+    """Eigenvalues (m, N) at ``speeds`` (m,) with their column names (module docstring):
+    ``eigenvalues(v)`` returns (len(v), N) eigenvalues at speeds v. Columns are in ORDER when
+    the reference sweep names the modes (N = 4), else tracked and named 'mode k'."""
+    speeds = np.asarray(speeds, dtype=float).ravel()
+    a = np.abs(speeds)
+    top = max(REFERENCE_TOP, float(a.max()) if a.size else 0.0)
+    for _ in range(REFERENCE_DOUBLINGS + 1):
+        ref = np.union1d(np.linspace(0.0, top, REFERENCE_POINTS + 1), a)
+        eig = track(eigenvalues(ref))
+        names = label(eig)
+        order = _order(eig[-1], names)
+        if order is not None:
+            break
+        top *= 2.0
+    if order is None:
+        order = list(range(eig.shape[1]))
+    eig, names = eig[:, order], [names[k] for k in order]
+    out = eig[np.searchsorted(ref, a)]
+    negative = np.flatnonzero(speeds < 0)
+    if negative.size:
+        got = np.asarray(eigenvalues(speeds[negative]), dtype=complex)
+        for i, row in zip(negative, got):
+            want = -out[i]
+            perms = _permutations(len(row))
+            cost = np.abs(row[perms] - want[None, :]).sum(axis=1)
+            out[i] = row[perms[np.argmin(cost)]]
+    return out, names
+
+
 def eigenvectors(A, eig):
     """Roll and steer components (m, 4, 2) of the eigenvectors of state matrices A (m, 4, 4)
     for the eigenvalues ``eig`` (m, 4) (e.g. tracked ones), each scaled so that its larger

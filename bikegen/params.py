@@ -329,6 +329,12 @@ def rule_mask(table, names, rules):
 
 _LINE = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*=\s*(\S+?)\s*(?:\+/-\s*(\S+))?\s*$")
 
+#: Bodies BicycleParameters' files may give in parts: the front frame H as G and S (the
+#: ``Rigid`` file). Their keys are understood, not parameters; the parts' masses and mass
+#: centre must add up to H's (to SPLIT_TOLERANCE, relative to the mass and to the wheelbase).
+SPLIT_BODIES = {"H": ("G", "S")}
+SPLIT_TOLERANCE = 1e-6
+_BODY_KEYS = ("m{}", "x{}", "z{}", "I{}xx", "I{}xz", "I{}yy", "I{}zz")
 
 def parameter_entries(lines, names=(), source="<text>"):
     """Every entry of BicycleParameters-style text (an iterable of lines, or a str) of
@@ -369,30 +375,121 @@ def read_parameter_file(path, names=()):
         return parameter_entries(fh, names, path)
 
 
-def load_parameters(path, names, uncertainties=False):
+#: Keys of BicycleParameters' files a model implies without naming them: a wheel's moment
+#: about its second in-plane axis equals the first (IRzz = IRxx), a body in the symmetry plane
+#: has y = 0. Understood (not unknown) when the model has the parameter they follow from;
+#: a value that differs (to SPLIT_TOLERANCE) warns.
+IMPLIED = {"IRzz": "IRxx", "IFzz": "IFxx", "yB": ("xB", 0.0), "yH": ("xH", 0.0),
+           "yR": ("rR", 0.0), "yF": ("rF", 0.0)}
+
+
+def _check_implied(path, values, names, lines):
+    known, off = set(), []
+    for key, rule in IMPLIED.items():
+        ref, want = (rule, values.get(rule)) if isinstance(rule, str) else rule
+        if ref not in names or key not in values:
+            continue
+        known.add(key)
+        if want is not None and abs(values[key] - want) > SPLIT_TOLERANCE * max(abs(want), 1.0):
+            off.append(f"{key} = {values[key]:.12g} (line {lines[key]}), the model takes "
+                       + (f"{rule} = {want:.12g}" if isinstance(rule, str) else f"{want:g}"))
+    if off:
+        _warn_caller(f"{path}: values the model cannot represent, ignored: " + "; ".join(off))
+    return known
+
+
+def _split_keys(names):
+    keys = set()
+    for whole, parts in SPLIT_BODIES.items():
+        if f"m{whole}" in names:
+            keys.update(k.format(b) for b in parts for k in _BODY_KEYS)
+    return keys
+
+
+def _check_split(path, values, names):
+    """Warn when a body given in parts (SPLIT_BODIES) does not add up to the whole."""
+    for whole, parts in SPLIT_BODIES.items():
+        need = [f"{k}{b}" for b in (whole,) + parts for k in "mxz"]
+        if not all(k in values for k in need) or f"m{whole}" not in names:
+            continue
+        m = {b: values[f"m{b}"] for b in (whole,) + parts}
+        total = sum(m[b] for b in parts)
+        scale = abs(values["w"]) if "w" in values else 1.0
+        problems = []
+        if abs(total - m[whole]) > SPLIT_TOLERANCE * max(abs(m[whole]), 1e-300):
+            problems.append(f"m{parts[0]} + m{parts[1]} = {total:.12g} kg, m{whole} = "
+                            f"{m[whole]:.12g} kg")
+        if total != 0:
+            for axis in "xz":
+                centre = sum(m[b] * values[f"{axis}{b}"] for b in parts) / total
+                if abs(centre - values[f"{axis}{whole}"]) > SPLIT_TOLERANCE * scale:
+                    problems.append(f"their mass centre {axis} = {centre:.12g} m, "
+                                    f"{axis}{whole} = {values[f'{axis}{whole}']:.12g} m")
+        if problems:
+            _warn_caller(f"{path}: the parts {' and '.join(parts)} of body {whole} do not add "
+                         f"up to it: " + "; ".join(problems))
+
+
+def _at_line(path, lines, message):
+    """``path:line: message`` with the line of the first parameter the message names."""
+    best = None
+    for name, lineno in lines.items():
+        m = re.search(rf"(?<![A-Za-z0-9_]){re.escape(name)}(?![A-Za-z0-9_])", message)
+        if m and (best is None or m.start() < best[0]):
+            best = (m.start(), lineno)
+    return f"{path}:{best[1]}: {message}" if best else f"{path}: {message}"
+
+
+def load_parameters(path, names, uncertainties=False, checks=None):
     """Read a BicycleParameters-style file of ``name = value`` or ``name = value+/-u`` lines
-    (:func:`read_parameter_file`); names not in ``names`` are ignored.
+    (:func:`read_parameter_file`).
 
-    Returns a dict name -> float, or (values, uncertainties) when ``uncertainties`` is true
-    (uncertainty 0.0 where none is given). Errors name the file and the line.
+    Blank lines and lines starting with '#' are skipped; names not in ``names`` are ignored
+    with one warning naming them and their lines (except the parts of a split body,
+    SPLIT_BODIES, which are checked to add up). With ``checks`` (the model's validity rules,
+    as for :func:`validate`) the values are validated here, and a failure names the file and
+    the line of the parameter. Returns a dict name -> float, or (values, uncertainties) when
+    ``uncertainties`` is true (uncertainty 0.0 where none is given). Errors name the file and
+    the line.
     """
-    return _select(read_parameter_file(path, names), names, path, uncertainties)
+    return _select(read_parameter_file(path, names), names, path, uncertainties, checks)
 
 
-def parse_parameters(lines, names, source, uncertainties=False):
+def parse_parameters(lines, names, source, uncertainties=False, checks=None):
     """:func:`load_parameters` of text already in memory: ``lines`` is an iterable of lines (a
     str is split into lines), ``source`` the name errors give in place of a file's path (e.g.
     an uploaded file's name)."""
-    return _select(parameter_entries(lines, names, source), names, source, uncertainties)
+    return _select(parameter_entries(lines, names, source), names, source, uncertainties,
+                   checks)
 
 
-def _select(entries, names, path, uncertainties):
-    missing = [n for n in names if n not in entries]
+def _select(entries, names, path, uncertainties, checks):
+    """The values of ``names`` from parsed entries (:func:`parameter_entries`), with the
+    warnings and checks of :func:`load_parameters`."""
+    values = {k: e[0] for k, e in entries.items()}
+    uncs = {k: e[1] for k, e in entries.items()}
+    lines = {k: e[2] for k, e in entries.items()}
+    missing = [n for n in names if n not in values]
     if missing:
         raise ValueError(f"{path}: missing parameter(s): " + ", ".join(missing))
-    vals = {n: entries[n][0] for n in names}
+    known = set(names) | _split_keys(names) | _check_implied(path, values, names, lines)
+    unknown = [k for k in values if k not in known]
+    if unknown:
+        _warn_caller(f"{path}: ignored unknown parameter(s): "
+                     + ", ".join(f"{k!r} (line {lines[k]})" for k in unknown))
+    _check_split(path, values, names)
+    vals = {n: values[n] for n in names}
+    if checks is not None:
+        at = {n: lines[n] for n in names}
+        with warnings.catch_warnings(record=True):
+            warnings.simplefilter("always")
+            try:
+                validate(vals, tuple(names), checks)
+            except ValueError as exc:
+                raise ValueError(_at_line(path, at, str(exc))) from None
+        # warnings (measured inertias slightly off) are given where the values are used
     if uncertainties:
-        return vals, {n: entries[n][1] for n in names}
+        return vals, {n: uncs[n] for n in names}
     return vals
 
 

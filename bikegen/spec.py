@@ -61,6 +61,8 @@ class ModelParameters:
 
     def __init__(self, spec):
         self.names = parameter_names(spec)
+        #: {parameter: unit}, e.g. {'c': 'm', 'lam': 'rad', ...}
+        self.units = {p["name"]: p["unit"] for p in spec["parameters"]}
         self._checks = _params.rule_checks(spec["rules"])
         self._nominal = {k: dict(v) for k, v in spec["nominal"].items()}
 
@@ -75,18 +77,22 @@ class ModelParameters:
         dict."""
         return dict(self._nominal[name or next(iter(self._nominal))])
 
-    def load_parameters(self, path, uncertainties=False):
+    def load_parameters(self, path, uncertainties=False, check=False):
         """Parameters from a BicycleParameters-style ``name = value[+/-uncertainty]`` file.
 
-        Names that are not parameters of this model are ignored, missing ones are an error
-        naming the file. With ``uncertainties=True`` returns (values, uncertainties).
+        Names that are not parameters of this model are ignored (with a warning naming
+        them), missing ones are an error naming the file. With ``check=True`` the values are
+        validated too, an invalid one naming the file and line (otherwise that is left to
+        their use). With ``uncertainties=True`` returns (values, uncertainties).
         """
-        return _params.load_parameters(path, self.names, uncertainties=uncertainties)
+        return _params.load_parameters(path, self.names, uncertainties=uncertainties,
+                                       checks=self._checks if check else None)
 
-    def parse_parameters(self, text, source, uncertainties=False):
+    def parse_parameters(self, text, source, uncertainties=False, check=False):
         """:meth:`load_parameters` of a file's text already in memory (e.g. an upload);
         errors name ``source`` and the line."""
-        return _params.parse_parameters(text, self.names, source, uncertainties=uncertainties)
+        return _params.parse_parameters(text, self.names, source, uncertainties=uncertainties,
+                                        checks=self._checks if check else None)
 
     def format_parameters(self, p):
         """The BicycleParameters-style file text of one design ``p`` (values written exactly)."""

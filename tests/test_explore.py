@@ -470,7 +470,7 @@ def test_the_command_reports_a_busy_port_in_one_line():
                               "--port", str(port)], capture_output=True, text=True, timeout=60,
                              cwd=ROOT)
         assert res.returncode == 2
-        assert res.stderr.startswith("bikegen: error: cannot listen on 127.0.0.1:")
+        assert res.stderr.startswith("bikegen explore: error: cannot listen on 127.0.0.1:")
         assert len(res.stderr.strip().splitlines()) == 1 and "Traceback" not in res.stderr
         res = subprocess.run([sys.executable, "-m", "bikegen.cli", "explore", "--port",
                               "70000"], capture_output=True, text=True, timeout=60, cwd=ROOT)

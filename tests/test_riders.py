@@ -74,9 +74,9 @@ def test_rider_files_are_package_data():
     """pyproject's package-data globs cover every file in bikegen/data/riders."""
     tomllib = pytest.importorskip("tomllib")
     globs = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"][
-        "package-data"]["bikegen"]
+        "package-data"]["bikegen.data.riders"]
     for path in riders.DATA.iterdir():
-        rel = f"data/riders/{path.name}"
+        rel = path.name
         assert any(fnmatch.fnmatch(rel, g) for g in globs), rel
 
 

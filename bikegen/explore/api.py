@@ -19,7 +19,8 @@ import warnings
 import numpy as np
 
 import bikegen
-from bikegen import bicycles, modes, params, plots
+from bikegen import bicycles, modes, params
+from bikegen.nonlinear import FALL_LIMITS
 
 from . import geometry
 
@@ -416,8 +417,8 @@ def release(req):
     """The nonlinear bicycle released upright and straight at ``speed`` (m/s) with roll rate
     ``roll_rate`` (rad/s) and roll ``roll`` (rad), no torques, for ``duration`` s: roll and
     steer (rad) against time (s), sampled at RELEASE_RATE Hz. The curve ends where the bicycle
-    falls (bikegen.plots' criterion: |roll| over FALL_ROLL_DEG or |steer| over
-    FALL_STEER_DEG) or where the integration stops; ``fell`` says so."""
+    falls (the one fall event of the runtime, bikegen.nonlinear.FALL_LIMITS: the simulation
+    ends there) or where the integration stops; ``fell`` says so."""
     name, P, warns = _request(req)
     nl = _nonlinear(name)
     if nl is None:
@@ -429,8 +430,9 @@ def release(req):
     if not 0 < duration <= LIMITS["duration"]:
         raise RequestError(f"duration: must be in (0, {LIMITS['duration']:g}] s, "
                            f"got {duration!r}")
-    if not abs(roll) < math.radians(plots.FALL_ROLL_DEG):
-        raise RequestError(f"roll: must be below {plots.FALL_ROLL_DEG:g} deg in magnitude")
+    limit = FALL_LIMITS["roll"]
+    if not abs(roll) < limit:
+        raise RequestError(f"roll: must be below {math.degrees(limit):g} deg in magnitude")
     t = np.linspace(0.0, duration, int(round(duration * RELEASE_RATE)) + 1)
     q0 = nl.configuration(P, roll=roll, steer=0.0)
     u0 = release_speeds(nl, P, speed, roll_rate)
@@ -442,13 +444,13 @@ def release(req):
         traj, note = exc.trajectory, str(exc)
     q = traj.q
     roll_q, steer_q = q[:, nl.roll], q[:, nl.steer]
-    keep = (np.abs(roll_q) <= math.radians(plots.FALL_ROLL_DEG)) & \
-        (np.abs(steer_q) <= math.radians(plots.FALL_STEER_DEG))
-    n = int(np.argmin(keep)) if not keep.all() else keep.size
-    fell = n < t.size
-    return {"t": encode(traj.t[:n]), "roll": encode(roll_q[:n]), "steer": encode(steer_q[:n]),
+    fall = getattr(traj, "fall", None)
+    fell = fall is not None
+    if fell:
+        note = fall.describe()
+    return {"t": encode(traj.t), "roll": encode(roll_q), "steer": encode(steer_q),
             "speed": speed, "roll_rate": roll_rate, "roll0": roll, "duration": duration,
-            "fell": fell, "fall_time": float(traj.t[n - 1]) if fell and n else None,
+            "fell": fell, "fall_time": float(fall.t) if fell else None,
             "note": note, "warnings": warns}
 
 
