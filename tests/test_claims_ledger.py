@@ -21,11 +21,12 @@ REQUIRED = (
                                  "epsilon-wheels")]
     + ["thesis:" + x for x in ("3.1.1-fact", "3.1.1-remark", "3.1.2-crossings",
                                "3.1.2-sign-changes", "3.2-never-stable", "3.2-delta-wheels",
-                               "3.2-epsilon-positive")]
+                               "3.2-epsilon-positive", "1.2-l_f", "3.1.2-benchmark-interval")]
     + [f"paper:({k})" for k in range(1, 28) if k != 9] + ["paper:(9a)", "paper:(9b)"]
     + ["paper:" + x for x in ("A.a3", "A.a4", "A.matrix", "A.transfer-function", "A.z1", "A.z2",
                               "omega0", "b2", "stability-condition", "k", "crossover", "dipole",
-                              "fig8-small", "fig8-large", "sec5-stable")]
+                              "fig8-small", "fig8-large", "fig8-constant-reference",
+                              "sec5-stable")]
 )
 
 
@@ -104,8 +105,39 @@ def test_ledger_number_formats():
 
 
 def test_worst_verdict_order():
+    """The worst-verdict order is written once (derive.claims), claims.json lists the verdicts in
+    it, and every multi-part row's verdict is the worst of its parts' in that order."""
     from derive.claims import SEVERITY, VERDICTS, worst
+    assert SEVERITY == VERDICTS == ("wrong", "typo", "not-reproducible", "needs-assumption",
+                                    "unverifiable", "notation", "holds")
     assert worst("holds", "typo", "needs-assumption") == "typo"
     assert worst("holds", "needs-assumption") == "needs-assumption"
     assert worst("typo", "wrong") == "wrong"
-    assert set(VERDICTS) - set(SEVERITY) == {"unverifiable"}
+    assert worst("holds", "notation") == "notation"
+    assert worst("notation", "unverifiable") == "unverifiable"
+    with pytest.raises(ValueError, match="'misprint'"):
+        worst("holds", "misprint")
+    multi = [c for c in LEDGER if c["parts"]]
+    assert len(multi) >= 8
+    for claim in multi:
+        ranks = [VERDICTS.index(p["verdict"]) for p in claim["parts"]]
+        assert claim["verdict"] == VERDICTS[min(ranks)], claim["id"]
+        assert all(p["what"].strip() for p in claim["parts"])
+
+
+def test_claim_parts_decide_the_verdict():
+    from derive.claims import Claim, Part
+    parts = (Part("a", "holds"), Part("b", "notation"), Part("c", "needs-assumption"))
+    row = Claim("x:1", "s", "w", "st", "", "", parts=parts)
+    assert row.verdict == "needs-assumption"
+    with pytest.raises(ValueError, match="not the worst"):
+        Claim("x:2", "s", "w", "st", "holds", "", parts=parts)
+    with pytest.raises(ValueError, match="'sloppy'"):
+        Part("d", "sloppy")
+
+
+def test_notation_is_explained():
+    """CLAIMS.md's legend explains notation and the worst-verdict rule, in the ledger's order."""
+    md = " ".join((ROOT / "generated" / "CLAIMS.md").read_text().split())
+    assert "**notation** (the printed symbols deviate from the document's own definitions" in md
+    assert "takes the worst of them, in the order " + ", ".join(VERDICTS) + " (worst first)" in md

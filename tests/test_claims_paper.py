@@ -68,8 +68,14 @@ def test_kinematics(ledger):
     vf = np.array([v * math.cos(psi) - b * math.sin(psi) * rate,
                    v * math.cos(psi) * 0 + v * math.sin(psi) + b * math.cos(psi) * rate])
     assert abs(vf[0] * math.sin(psi + phi) - vf[1] * math.cos(psi + phi)) < 1e-15
-    # (1): a backward speed (v < 0, as rocking uses) is not a modulus
+    # (1): a backward speed (v < 0, as rocking uses) is not a modulus: with v_r = |V_r| the
+    # yaw rate of (4) has the wrong sign and the front contact slips sideways (0.56 m/s here)
     assert v < 0 <= math.hypot(v * math.cos(psi), v * math.sin(psi))
+    rate_mod = abs(v) / b * math.tan(phi)
+    vf_mod = np.array([v * math.cos(psi) - b * math.sin(psi) * rate_mod,
+                       v * math.sin(psi) + b * math.cos(psi) * rate_mod])
+    assert abs(vf_mod[0] * math.sin(psi + phi) - vf_mod[1] * math.cos(psi + phi)) > 0.5
+    assert [q.verdict for q in ledger["paper:(1)"].parts] == ["holds", "typo"]
 
 
 def test_tilt_model(ledger):
@@ -250,6 +256,43 @@ def test_fig8_claims(ledger):
     assert not any(v[1] for v in sweep.values())
     slow = rocking.simulate_rocking(np.array([0.0999]), dict(nominal(), tau2=0.2), record=False)
     assert not slow["stable"][0]
+    # the note names the two failing cases as separate one-at-a-time choices
+    assert "half_period=20.0 and, separately, tau2=0.2" in ledger["paper:fig8-small"].note
+    assert "mean(theta) = 0" in ledger["paper:fig8-large"].note             # stated as not held
+    assert "forcing mean(theta)" not in ledger["paper:fig8-large"].note
+
+
+def test_fig8_constant_reference(ledger):
+    """A constant speed reference on the Sec. 4 loop: the symbolic bound -b g/(6 c2 k) against a
+    bisection on the generated kernels (from rest at phi_e = pi/4, 120 s, to 2e-3 m/s), and the
+    steady motion below it against eq. (10) and sigma' = 0 solved here by hand (1e-6)."""
+    verdicts(ledger, **{"paper:fig8-constant-reference": "needs-assumption"})
+    p = nominal()
+    k, c2, b, g = 31.0, p["c2"], p["b"], p["g"]
+    bound = -b * g / (6 * c2 * k)
+    assert abs(bound - (-0.0904147)) < 1e-6
+    from derive.claims.paper import constant_reference
+    assert abs(constant_reference.numbers()["bound"] - bound) < 1e-12
+    # bisection on the generated kernels: up at lo, fallen at hi
+    lo, hi = -0.08, -0.10
+    while abs(hi - lo) > 2e-3:
+        mid = 0.5 * (lo + hi)
+        up = rocking.simulate_rocking(np.array([mid]), p, half_period=1e3, t_end=120.0,
+                                      record=False)["stable"][0]
+        lo, hi = (mid, hi) if up else (lo, mid)
+    assert hi - 1e-3 <= bound <= lo + 1e-3
+    # below the bound in magnitude: a steady motion with theta != 0 and v_r != r
+    r = -0.05
+    run = rocking.simulate_rocking(np.array([r]), p, half_period=1e3, t_end=120.0)
+    theta, v_r = run["x"][-1, 0, 0], run["x"][-1, 0, 3]
+    K = 3 * k * c2 / (2 * b * g)                      # r = v + K v^2 to second order
+    v_small = (-1 + math.sqrt(1 + 4 * K * r)) / (2 * K)
+    assert abs(v_r - v_small) < 2e-4 and abs(v_r - r) > 9e-3
+    assert abs(theta - (-math.atan(v_r**2 / (b * g)))) < 1e-6 and theta < -3e-4
+    # sigma' = k_v omega_cv (r - v) - k omega_c theta = 0 at the steady motion (k_v omega_cv = -2/c2)
+    assert abs(-2 / c2 * (r - v_r) - k * 3 * theta) < 1e-5
+    # the tilt integrator alone is not held: its input theta does not vanish
+    assert abs(np.mean(run["x"][-2000:, 0, 0])) > 3e-4
 
 
 def test_sec5_equations(ledger):

@@ -15,7 +15,7 @@ from hypothesis import given, settings, strategies as st
 from bicycles import random_bicycle
 from derive import charpoly, hand, identities
 from derive.models import whipple as par
-from derive.claims import thesis
+from derive.claims import thesis, worst
 from derive.claims.thesis import appendix_c, chapter2, numeric, reference
 from derive.claims.thesis.quartics import (fact_conditions, hurwitz_minors, lienard_chipart,
                                            random_quartics)
@@ -26,6 +26,7 @@ v = par.v
 
 #: The verdict of every id; a change of verdict must be a deliberate edit here.
 EXPECTED = {
+    "thesis:1.2-l_f": "needs-assumption",
     "thesis:1.3-dof": "holds", "thesis:1.3-tangent-coordinates": "typo",
     "thesis:1.3-rolling-rear": "holds",
     "thesis:(2.1)": "wrong", "thesis:(2.2)": "holds", "thesis:(2.3)": "holds", "thesis:(2.4)": "holds",
@@ -41,14 +42,15 @@ EXPECTED = {
     "thesis:3.1.1-fact": "holds", "thesis:3.1.1-remark": "holds",
     "thesis:3.1.2-speed-polynomials": "holds", "thesis:3.1.2-unstable-at-rest": "holds",
     "thesis:3.1.2-crossings": "holds", "thesis:3.1.2-sign-changes": "holds",
+    "thesis:3.1.2-benchmark-interval": "holds",
     "thesis:A.M": "holds", "thesis:A.C": "holds", "thesis:A.K": "holds", "thesis:A.T": "holds",
-    "thesis:A.F-lambda-lambda": "holds", "thesis:A.F-lambda-y": "typo",
-    "thesis:A.F-lambda-z": "typo", "thesis:A.nu": "holds",
+    "thesis:A.F-lambda-lambda": "holds", "thesis:A.F-lambda-y": "notation",
+    "thesis:A.F-lambda-z": "notation", "thesis:A.nu": "holds",
     "thesis:B.alpha": "holds", "thesis:B.beta": "holds", "thesis:B.gamma": "typo",
     "thesis:B.delta": "holds", "thesis:B.epsilon": "typo", "thesis:B.r4": "holds",
     "thesis:B.r2": "holds", "thesis:B.r0": "holds", "thesis:B.r0-corrects-hand": "unverifiable",
-    "thesis:C.alpha": "typo", "thesis:C.beta": "typo", "thesis:C.delta": "typo",
-    "thesis:C.epsilon": "holds", "thesis:C.delta-wheels": "typo",
+    "thesis:C.alpha": "notation", "thesis:C.beta": "typo", "thesis:C.delta": "notation",
+    "thesis:C.epsilon": "holds", "thesis:C.delta-wheels": "needs-assumption",
     "thesis:C.epsilon-wheels": "holds", "thesis:C.delta-corrects-hand": "unverifiable",
     "thesis:3.2-primitive-signs": "needs-assumption", "thesis:3.2-never-stable": "holds",
     "thesis:3.2-delta-wheels": "holds", "thesis:3.2-epsilon-positive": "wrong",
@@ -80,6 +82,14 @@ def verdict_of(ledger, id_):
     return ledger[id_].verdict
 
 
+def _parts(ledger, id_):
+    """The verdicts of a row's parts, in order; the row's verdict is the worst of them."""
+    c = ledger[id_]
+    got = [p.verdict for p in c.parts]
+    assert c.verdict == worst(*got), id_
+    return got
+
+
 def zero(expr):
     return identities.canonical(sp.expand_trig(sp.sympify(expr))) == 0
 
@@ -102,10 +112,52 @@ def test_ledger_verdicts(ledger):
         if c.verdict in ("typo", "wrong"):
             assert c.correct, c.id
         if c.verdict != "holds":
-            assert c.note, c.id
+            assert c.note or c.parts, c.id             # a multi-part row gives each part's reason
 
 
 # -- ch. 1 ----------------------------------------------------------------------------------------
+def _benchmark_numbers():
+    """The benchmark's parameters by name (Meijaard et al. 2007, Table 1) as floats."""
+    import json
+    import pathlib
+    data = json.loads((pathlib.Path(__file__).parent / "data" / "meijaard2007_benchmark.json")
+                      .read_text())
+    return {k: float(sp.sympify(v)) for k, v in data["parameters"].items()}, data
+
+
+@pytest.mark.derive
+def test_chapter1_lf_reference_point(ledger):
+    """App. A's T_zz with l_f from the front contact is the whole bicycle's yaw inertia about the
+    rear contact, computed here from the four bodies of the benchmark (parallel axes, numpy);
+    with l_f from the rear contact ('similarly' to l_t) it is off by m_f ((c_w + x_f)^2 - x_f^2)."""
+    P, _ = _benchmark_numbers()
+    w = P["w"]
+    # yaw moments (about vertical axes) and forward positions of the bodies (benchmark axes)
+    bodies = {"R": (P["mR"], 0.0, P["IRxx"]), "B": (P["mB"], P["xB"], P["IBzz"]),
+              "H": (P["mH"], P["xH"], P["IHzz"]), "F": (P["mF"], w, P["IFxx"])}
+    T_zz = sum(Izz + m * x**2 for m, x, Izz in bodies.values())
+
+    def system(names):
+        m = sum(bodies[n][0] for n in names)
+        x = sum(bodies[n][0] * bodies[n][1] for n in names) / m
+        inertia = sum(bodies[n][2] + bodies[n][0] * (bodies[n][1] - x)**2 for n in names)
+        return m, x, inertia
+    m_r, x_r, R_zz = system("RB")
+    m_f, x_f, F_zz = system("HF")
+
+    def printed(l_f):          # App. A: T_zz = m_r l_r^2 + R_zz + m_f (c_w + l_f)^2 + F_zz
+        return m_r * x_r**2 + R_zz + m_f * (w + l_f)**2 + F_zz
+    assert math.isclose(printed(x_f - w), T_zz, rel_tol=1e-12)         # from the front contact
+    off = printed(x_f) - T_zz                                           # from the rear contact
+    assert math.isclose(off, m_f * ((w + x_f)**2 - x_f**2), rel_tol=1e-12) and off > 20
+    from derive.claims.thesis import chapter1
+    res, (lf_front, lf_rear) = chapter1.lf_readings()
+    assert all(ok for ok, _ in res.values())
+    assert math.isclose(res["T_zz"][1], off, rel_tol=1e-9)
+    assert math.isclose(lf_front, x_f - w, rel_tol=1e-12) and math.isclose(lf_rear, x_f)
+    assert verdict_of(ledger, "thesis:1.2-l_f") == "needs-assumption"
+
+
 @pytest.mark.derive
 def test_chapter1_dof(ledger):
     m = reference.model()
@@ -388,7 +440,45 @@ def test_section312_crossings(ledger):
         for x in changes:
             assert any(abs(x - y) <= 2 * dv for y in bounds), (x, bounds)
         assert np.array_equal(stable, whipple.is_stable(bike, speeds))
+    # the converse fails: a root of tilde Delta_4 with delta/beta < 0 is a real pair +-a, not a
+    # crossing (the benchmark with trail c = -0.01 m); the kernels report no weave speed there
+    bike = dict(whipple.benchmark_parameters(), c=-0.01)
+    coef = whipple.coefficients(bike)                   # a0 b1 c0 c2 d1 d3 e0 e2 r0 r2 r4
+    b1, d1, d3, r0, r2, r4 = (float(coef[i]) for i in (1, 4, 5, 8, 9, 10))
+    roots = np.sort(np.sqrt(np.roots([r4, r2, r0]).real))
+    assert np.allclose(roots, [0.409, 2.629], atol=1e-3)
+    for V, pair in zip(roots, (2.862, 0.631)):
+        assert (d1 + d3 * V**2) / b1 < 0
+        ev = whipple.eigenvalues(bike, V)
+        assert np.abs(ev.imag).max() < 1e-9                      # all four real
+        assert np.min(np.abs(ev.real - pair)) < 1e-3 and np.min(np.abs(ev.real + pair)) < 1e-3
+    assert np.all(np.isnan(whipple.boundaries(bike)["weave"]))
+    from derive.claims.thesis import section31
+    ex = section31.crossing_counterexample()
+    assert np.allclose([r["V"] for r in ex], roots, rtol=1e-9)
+    assert all(r["delta/beta"] < 0 for r in ex)
+    note = ledger["thesis:3.1.2-crossings"].note
+    assert "0.409, 2.629 m/s" in note and "a1 a3 > 0" in note
+    assert _parts(ledger, "thesis:3.1.2-crossings") == ["holds"] * 3
     assert verdict_of(ledger, "thesis:3.1.2-crossings") == "holds"
+
+
+@pytest.mark.derive
+def test_section312_benchmark_interval(ledger):
+    """The benchmark's stable interval from the closed forms of ch. 3.1.2 has the published ends
+    (Meijaard et al. 2007: 4.2924, 6.0243 m/s, 1e-9 m/s) and agrees with an eigenvalue scan of
+    the generated kernels (0..10 m/s, step 1 mm/s: stable exactly within the interval)."""
+    from bikegen import whipple
+    from derive.claims.thesis import section31
+    _, data = _benchmark_numbers()
+    v_w, v_c = float(data["speeds"]["weave"]), float(data["speeds"]["capsize"])
+    weave, capsize, (lo, hi, step, connected) = section31.benchmark_interval()
+    assert len(weave) == 1 and abs(weave[0] - v_w) < 1e-9 and abs(capsize - v_c) < 1e-9
+    speeds = np.linspace(0.0, 10.0, 10001)[1:]
+    stable = whipple.eigenvalues(whipple.benchmark_parameters(), speeds).real.max(axis=-1) < 0
+    assert np.array_equal(stable, (speeds > v_w) & (speeds < v_c))
+    assert connected and abs(lo - v_w) <= step and abs(hi - v_c) <= step
+    assert verdict_of(ledger, "thesis:3.1.2-benchmark-interval") == "holds"
 
 
 @pytest.mark.derive
@@ -448,7 +538,7 @@ def test_appendix_A_definitions(linearized, ledger):
     for k in ("A.T", "A.F-lambda-lambda", "A.nu"):
         assert verdict_of(ledger, f"thesis:{k}") == "holds"
     for k in ("A.F-lambda-y", "A.F-lambda-z"):
-        assert verdict_of(ledger, f"thesis:{k}") == "typo"
+        assert verdict_of(ledger, f"thesis:{k}") == "notation"
 
 
 # -- App. B ---------------------------------------------------------------------------------------
@@ -469,6 +559,20 @@ def test_appendix_B_coefficients(linearized, ledger):
     assert not zero(charpoly.star(K, K).xreplace({pz.lam: B["lam"]}) - eps_printed)
     for k in ("alpha", "beta", "delta"):
         assert verdict_of(ledger, f"thesis:B.{k}") == "holds"
+    # printed - correct of gamma's V^2 coefficient, (c_f/c_w)^2 (h_f^2 - h_t^2), h = H/V, from
+    # the benchmark's numbers directly (Meijaard et al. 2007, Table 1): -0.00445 kg^2 m^2
+    P = {sym.name: float(val) for sym, val in par.benchmark_values().items()}
+    h_f = P["IFyy"] / P["rF"]
+    h_t = h_f + P["IRyy"] / P["rR"]
+    ratio = P["c"] * math.cos(P["lam"]) / P["w"]
+    slip = ratio**2 * (h_f**2 - h_t**2)
+    assert math.isclose(slip, -0.00445125, rel_tol=1e-5)
+    printed = float(hand.to_benchmark(c2_read).xreplace(par.benchmark_values()))
+    assert math.isclose(printed - float(coef["c2"].xreplace(par.benchmark_values())), slip,
+                        rel_tol=1e-9)
+    assert f"{slip:.6g} kg^2 m^2" in ledger["thesis:B.gamma"].parts[2].why
+    assert _parts(ledger, "thesis:B.gamma") == ["holds", "notation", "typo"]
+    assert _parts(ledger, "thesis:B.epsilon") == ["typo", "holds"]
     assert verdict_of(ledger, "thesis:B.gamma") == "typo"
     assert verdict_of(ledger, "thesis:B.epsilon") == "typo"
 
@@ -532,10 +636,17 @@ def test_appendix_C_primitive(linearized, ledger):
     pt = reference.made(prim_w)
     d1, d3 = float(coef["d1"].xreplace(pt)), float(coef["d3"].xreplace(pt))
     assert d1 < 0 < d3
-    assert verdict_of(ledger, "thesis:C.alpha") == "typo"
+    # the speed above which delta > 0 (the unqualified '> 0' of App. C fails below it)
+    assert math.isclose(math.sqrt(-d1 / d3), 1.3354, abs_tol=1e-4)
+    assert f"V > {math.sqrt(-d1 / d3):.4f} m/s" in ledger["thesis:C.delta-wheels"].parts[2].why
+    assert verdict_of(ledger, "thesis:C.alpha") == "notation"
+    assert verdict_of(ledger, "thesis:C.delta") == "notation"
+    assert _parts(ledger, "thesis:C.beta") == ["holds", "typo", "notation", "needs-assumption"]
     assert verdict_of(ledger, "thesis:C.beta") == "typo"
-    assert verdict_of(ledger, "thesis:C.delta") == "typo"
-    assert verdict_of(ledger, "thesis:C.delta-wheels") == "typo"
+    assert _parts(ledger, "thesis:C.delta-wheels") == ["holds", "notation", "needs-assumption"]
+    assert verdict_of(ledger, "thesis:C.delta-wheels") == "needs-assumption"
+    assert _parts(ledger, "thesis:3.2-primitive-signs") == ["holds", "needs-assumption", "holds",
+                                                            "holds"]
     assert verdict_of(ledger, "thesis:C.epsilon") == "holds"
     assert verdict_of(ledger, "thesis:C.epsilon-wheels") == "holds"
     assert verdict_of(ledger, "thesis:3.2-primitive-signs") == "needs-assumption"
@@ -567,6 +678,23 @@ def test_section32_epsilon_positive(linearized, ledger):
     assert float(e2.xreplace(pt)) < 0
     pt[B["lam"]] = -pt[B["lam"]]
     assert float(e2.xreplace(pt)) > 0
+    # the c_f cases: with lam = 0 and the front mass centre kept at x = w, d = -c (exact); with
+    # it moved along with the axis (d = 0), App. B's own e0, e2 give the threshold
+    base = reference.primitive(with_wheels=True)
+    c_sym = B["c"]
+    moved = {**base, c_sym: c_sym}
+    assert zero(hand.parameters()[pz.d].xreplace(moved) + c_sym)
+    Pn = {sym.name: float(val) for sym, val in par.benchmark_values().items()}
+    m_t = Pn["mR"] + Pn["mB"] + Pn["mH"] + Pn["mF"]
+    l_t = (Pn["mB"] * Pn["xB"] + (Pn["mH"] + Pn["mF"]) * Pn["w"]) / m_t   # x_A = w + c moves too
+    H_t = Pn["IFyy"] / Pn["rF"] + Pn["IRyy"] / Pn["rR"]
+    note = ledger["thesis:3.2-epsilon-positive"].note
+    for c in (0.08,):
+        l_tc = l_t + (Pn["mH"] + Pn["mF"]) * c / m_t
+        e0n = -Pn["g"]**2 * (c / Pn["w"])**2 * m_t**2 * l_tc**2
+        e2n = Pn["g"] * c / Pn["w"]**2 * H_t * m_t * l_tc
+        assert f"c_f > 0, d = 0: epsilon > 0 for V > {math.sqrt(-e0n / e2n):.4f} m/s" in note
+    assert "c_f < 0, d = 0: epsilon < 0 at every V > 0" in note and "(d = -0.08 m)" in note
     assert verdict_of(ledger, "thesis:3.2-epsilon-positive") == "wrong"
 
 

@@ -7,17 +7,19 @@ shared helpers) exposes ``claims()`` returning a list of :class:`Claim`;
 ``generated/claims.json`` (for machines). A claim's verdict must come out of a check run here,
 and ``test`` names the test that re-checks it.
 
-Verdicts are one word each; :data:`VERDICT_TABLE` is their one source (word, meaning, rank), and
-the ledger renders it into ``generated/CLAIMS.md`` and ``generated/claims.json`` (key
-``"verdicts"``, in ledger order), from where ``bikegen claims`` and the tests read it. Choosing
-one: a slip whose intended, correct meaning is clear is a typo, not wrong; not-reproducible is
-for reported results (numbers, simulation outcomes); a needs-assumption note says which choice
-decides it.
+Verdicts are one word each; :data:`VERDICT_TABLE` is their one source (word, meaning), written
+worst first, and the ledger renders it into ``generated/CLAIMS.md`` and ``generated/claims.json``
+(key ``"verdicts"``, in that order), from where ``bikegen claims`` and the tests read it. Choosing
+one: a printed symbol that deviates from the document's own definitions while the evident reading
+keeps the value is notation; a slip that changes the value (a factor, a sign or direction, the
+meaning of a subscript) but whose intent is clear is a typo; false as printed is wrong;
+not-reproducible is for reported results (numbers, simulation outcomes); a needs-assumption note
+says which choice decides it. A row with several parts (:class:`Part`) lists each part's verdict
+and takes the worst of them (:func:`worst`).
 """
 
 import dataclasses
 import importlib
-import typing
 
 
 @dataclasses.dataclass(frozen=True)
@@ -26,34 +28,54 @@ class Verdict:
 
     word: str
     meaning: str                  # as generated/CLAIMS.md and generated/claims.json print it
-    rank: typing.Optional[int]    # for :func:`worst`, 0 the worst; None: stands alone
 
 
-#: The verdicts, in ledger order, with their meanings: the one place they are written.
+#: The verdicts with their meanings, worst first (the order of :func:`worst`): the one place
+#: they are written.
 VERDICT_TABLE = (
-    Verdict("holds", "right as printed", 4),
-    Verdict("typo", "a slip whose intended meaning is clear", 1),
-    Verdict("wrong", "false as printed", 0),
-    Verdict("not-reproducible", "a reported result our computation does not reproduce", 2),
-    Verdict("needs-assumption", "depends on a choice the document leaves open", 3),
-    Verdict("unverifiable", "depends on material we do not have", None),
+    Verdict("wrong", "false as printed"),
+    Verdict("typo", "a slip that changes the value but whose intent is clear"),
+    Verdict("not-reproducible", "a reported result our computation does not reproduce"),
+    Verdict("needs-assumption", "depends on a choice the document leaves open"),
+    Verdict("unverifiable", "depends on material we do not have"),
+    Verdict("notation", "the printed symbols deviate from the document's own definitions, and "
+                        "under the evident reading the value is unchanged"),
+    Verdict("holds", "right as printed"),
 )
 
 VERDICTS = tuple(v.word for v in VERDICT_TABLE)
 
-#: The ranked verdicts, worst first (issue order); "unverifiable" rows stand alone.
-SEVERITY = tuple(v.word for v in sorted((v for v in VERDICT_TABLE if v.rank is not None),
-                                        key=lambda v: v.rank))
+#: Worst first: a row with several parts takes the first of its parts' verdicts in this order.
+SEVERITY = VERDICTS
 
 
 def worst(*verdicts):
-    """The worst of ranked ``verdicts`` (by :data:`SEVERITY`), e.g. of a claim's parts."""
+    """The worst of ``verdicts`` (by :data:`SEVERITY`), e.g. of a claim's parts."""
+    for v in verdicts:
+        if v not in SEVERITY:
+            raise ValueError(f"verdict {v!r} is not one of {SEVERITY}")
     return min(verdicts, key=SEVERITY.index)
 
 
 def verdict_table():
-    """:data:`VERDICT_TABLE` as plain data, for the templates: [{"verdict", "meaning"}]."""
+    """:data:`VERDICT_TABLE` as plain data, for the templates: [{"verdict", "meaning"}], worst
+    first."""
     return [{"verdict": v.word, "meaning": v.meaning} for v in VERDICT_TABLE]
+
+
+@dataclasses.dataclass(frozen=True)
+class Part:
+    """One part of a multi-part claim (a term, a form of a chain, an inequality) and its
+    verdict; the claim's verdict is the worst of its parts'."""
+
+    what: str        # the part, e.g. "c2, the last term"
+    verdict: str     # one of VERDICTS
+    why: str = ""    # the part's reason, with its numbers
+
+    def __post_init__(self):
+        if self.verdict not in VERDICTS:
+            raise ValueError(f"part {self.what!r}: verdict {self.verdict!r} is not one of "
+                             f"{VERDICTS}")
 
 
 #: Checking packages, in ledger order.
@@ -68,7 +90,8 @@ _PENDING = {}
 
 @dataclasses.dataclass
 class Claim:
-    """One row of the ledger."""
+    """One row of the ledger. With ``parts`` the verdict is the worst of the parts' verdicts
+    (``verdict`` may then be left empty; if given it must agree)."""
 
     id: str          # e.g. "thesis:A.M", "paper:(7)"
     source: str      # the document, e.g. "Pozza (2009), Dinamica della bicicletta"
@@ -79,8 +102,16 @@ class Claim:
     sympy: str = ""  # SymPy form of the correct expression, where it is one
     test: str = ""   # test node id, e.g. "tests/test_claims_thesis.py::test_mass_matrix"
     note: str = ""   # how it was checked, the numbers, the assumption chosen
+    parts: tuple = ()   # Part, ...: the parts of a multi-part claim, each with its verdict
 
     def __post_init__(self):
+        self.parts = tuple(self.parts)
+        if self.parts:
+            rule = worst(*(p.verdict for p in self.parts))
+            if self.verdict and self.verdict != rule:
+                raise ValueError(f"claim {self.id}: verdict {self.verdict!r} is not the worst of "
+                                 f"its parts' ({rule!r})")
+            self.verdict = rule
         if self.verdict not in VERDICTS:
             raise ValueError(f"claim {self.id}: verdict {self.verdict!r} is not one of {VERDICTS}")
 

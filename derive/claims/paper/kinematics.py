@@ -9,6 +9,7 @@ import math
 import sympy as sp
 
 from ...references import chidzonga_eitelberg as R
+from .. import Part
 from .common import P, J, M, b, is_zero, l, ph, th, vr
 from .ledger import adder, holds_if
 
@@ -97,14 +98,21 @@ def claims():
     add("paper:(1)", "Sec. 2.3, eq. (1)",
         "V_f = i v_f cos(psi+phi) + j v_f sin(psi+phi), V = i v cos(psi+beta) + j v sin(psi+beta),"
         " V_r = i v_r cos psi + j v_r sin psi, with v_f = |V_f|, v = |V|, v_r = |V_r|",
-        ("holds" if kin["(1) V_f direction"] and not kin["(1) modulus loses backward motion"]
-         else "typo" if kin["(1) V_f direction"] else "wrong"),
-        r"v_r = \mathbf{V}_r \cdot (\cos\psi\,\mathbf{i} + \sin\psi\,\mathbf{j})"
+        "", r"v_r = \mathbf{V}_r \cdot (\cos\psi\,\mathbf{i} + \sin\psi\,\mathbf{j})"
         r"\ \text{(signed; likewise } v_f, v)",
         "Eq(v_r, V_rx*cos(psi) + V_ry*sin(psi))", "test_kinematics",
-        "The vector forms hold (checked with the no-slip kinematics of derive.models.plant); but the "
-        "speeds must be signed: rocking (Sec. 3-4, Fig. 8) runs at v_r = -0.05 m/s, which "
-        "|V_r| >= 0 cannot express.")
+        "A misprint, not a definition the paper leaves open: the paper itself fixes the sign, by "
+        "running at negative speeds (Fig. 8: the reference switched between +0.05 and -0.05 m/s; "
+        "Sec. 5: 'when v_r < 0') and by equations that hold only with the signed speed ((4): psi' "
+        "= v_r tan(phi)/b reverses with the motion; (16): the zeros -v_re/a change side).",
+        parts=(Part("the vector forms, with signed speeds",
+                    holds_if(kin["(1) V_f direction"]),
+                    "checked with the no-slip kinematics of derive.models.plant"),
+               Part("v_r = |V_r| (likewise v_f = |V_f|, v = |V|)",
+                    "typo" if kin["(1) modulus loses backward motion"] else "holds",
+                    "the modulus drops the direction of travel: at v_r = -0.05 m/s (Fig. 8) "
+                    "|V_r| >= 0 rebuilds the forward vector in V_r = i v_r cos psi + j v_r sin psi; "
+                    "a changed sign, the intent (the signed speed along the heading) clear")))
     add("paper:(2)", "Sec. 2.3, eq. (2)", "x_r' sin psi - y_r' cos psi = 0",
         holds_if(kin["(2)"]), test="test_kinematics",
         note="Satisfied by rear-contact motion along the frame (symbolic).")

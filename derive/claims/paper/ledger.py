@@ -9,10 +9,11 @@ SOURCE = "Chidzonga & Eitelberg, Controlling velocity and steering for bicycle s
 T = "tests/test_claims_paper.py::"
 
 
-def claim(id_, where, statement, verdict, correct="", sympy_="", test="", note=""):
-    """One row of the paper's ledger; ``test`` names a function of tests/test_claims_paper.py."""
+def claim(id_, where, statement, verdict, correct="", sympy_="", test="", note="", parts=()):
+    """One row of the paper's ledger; ``test`` names a function of tests/test_claims_paper.py;
+    with ``parts`` (:class:`derive.claims.Part`) ``verdict`` may be "" (the worst part's)."""
     return Claim(id=id_, source=SOURCE, where=where, statement=statement, verdict=verdict,
-                 correct=correct, sympy=sympy_, test=T + test, note=note)
+                 correct=correct, sympy=sympy_, test=T + test, note=note, parts=parts)
 
 
 def adder(rows):

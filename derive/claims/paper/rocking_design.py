@@ -9,10 +9,12 @@ import sympy as sp
 
 from ...references import chidzonga_eitelberg as R
 from .. import fixed_complex
+from . import constant_reference
 from .common import P, c2, is_zero, jacobians_at_equilibrium, s, tau2
 from .ledger import adder, holds_if
 from .linearization import check_transfer_functions, numbers
-from .simulations import FIG8_SWEEP, fig8_sweep, instability_amplitude, rocking_poles
+from .simulations import (FIG8_SWEEP, constant_reference_bound, fig8_sweep, instability_amplitude,
+                          rocking_poles)
 
 
 def omega0_J_range():
@@ -180,6 +182,7 @@ def claims():
              "exactly 0: the integrator of G_2theta cancels the zero of P_2theta at s = 0, so "
              "theta' - b2 v_r - a1 int(theta) is conserved by the linear loop.")
     a_star = instability_amplitude()
+    cr = constant_reference.numbers()
     sweep = fig8_sweep()
     small_all = {key: v[0] for key, v in sweep.items()}
     large_all = {key: v[1] for key, v in sweep.items()}
@@ -195,9 +198,11 @@ def claims():
         note=f"Nonlinear simulation (RK4, dt = 5 ms, 30 s, phi_e = pi/4, reference +-A "
              f"switched every 5 s, k = 31): stability is lost at A = {a_star:.3f} m/s "
              "(bisection, +-0.001), so A < 0.1 is stable with the nominal choices. It fails at "
-             f"A = 0.0999 for {', '.join(fails_small) or 'none'} of the swept choices "
-             f"{FIG8_SWEEP} (the threshold falls with the reference period and the speed-motor "
-             "lag): it holds for half-periods up to 10 s and tau2 up to 0.1 s.")
+             f"A = 0.0999 in {len(fails_small)} of the swept choices {FIG8_SWEEP}, each changed "
+             "alone with the others nominal (half-period 5 s, tau2 = 0.05 s, J = 75 kg m^2): "
+             f"{' and, separately, '.join(fails_small) or 'none'} (the threshold falls with the "
+             "reference period and with the speed-motor lag): it holds for half-periods up to "
+             "10 s and tau2 up to 0.1 s.")
     add("paper:fig8-large", "Sec. 4.3, Fig. 8",
         "The controllers developed for the incremental model fail when |Delta v_r| >= 0.4 as "
         "stability is lost",
@@ -206,7 +211,46 @@ def claims():
         test="test_fig8_claims",
         note=f"Falls at A = 0.4 for every swept choice {FIG8_SWEEP}; the loss of stability "
              f"happens already at A = {a_star:.3f} m/s with the nominal choices (between the "
-             "paper's 0.1 and 0.4). Mechanism: with the tilt integrator forcing mean(theta) = 0, "
-             "the term v_r^2 t_phi / b of (7) needs v_r' = -v_r^2/a on average, which runs away "
-             "for v_r < 0 (the zero 2 v_r/a of (16) moves into the right half plane).")
+             "paper's 0.1 and 0.4). Mechanism: the two integrators act through the one "
+             "speed-motor voltage, so only k_v omega_cv xi_v - k omega_c xi_theta is held, not "
+             "mean(theta) = 0; for a constant reference r the loop has a steady motion only for "
+             f"r > -b g/(6 c2 k tan(phi_e)) = {cr['bound']:.4f} m/s, with a tilt that is not zero "
+             "(paper:fig8-constant-reference). During the -A half-periods of the square wave with "
+             "A beyond that bound there is no steady motion to approach, and the bicycle falls "
+             "unless the reference switches back in time: so the threshold lies above the bound "
+             "and falls towards it with longer half-periods (fails at A = 0.0999 for 20 s).")
+    fold_lo, fold_hi = constant_reference_bound()
+    facts = constant_reference.steady_motions()
+    good, bad = sorted(cr["steady"], key=lambda x: x["margin"])
+    found = (facts["only sigma"] and facts["plant steady"] and facts["upright speeds"] == [0]
+             and fold_lo <= cr["bound"] <= fold_hi and good["margin"] < 0 < bad["margin"])
+    add("paper:fig8-constant-reference", "Sec. 4, Fig. 6 and Sec. 4.3",
+        "R_v(s), R_phi(s) and R_theta(s) are respective command inputs; G_2theta (22) and G_v "
+        "(24), each with an integrator, control tilt by velocity at a given steering [so that a "
+        "constant speed reference is held with the tilt at theta_ref = 0].",
+        "needs-assumption" if found else "holds",
+        r"\text{steady motion iff } r > -\frac{b g}{6 c_2 k \tan\varphi_e} = "
+        rf"{cr['bound']:.4f}\ \text{{m/s}},\ \theta_s = -\arctan\frac{{v_s^2\tan\varphi_e}}"
+        r"{b g} \neq 0,\ r = v_s + \tfrac{3}{2} k c_2 \arctan\frac{v_s^2\tan\varphi_e}{b g}",
+        str(facts["r(v_s)"]), test="test_fig8_constant_reference",
+        note="Symbolic, on derive.models.plant with the loop of numerics.loops (Fig. 6 gives no "
+             "formulas: both integrators feed the speed motor, the choice that decides this): the "
+             "closed loop depends on the integrators only through sigma = k_v omega_cv xi_v - k "
+             "omega_c xi_theta (exact), so a steady motion needs sigma' = k_v omega_cv (r - v_s) - "
+             "k omega_c theta_s = 0, not theta = 0 and v_r = r; with theta = 0 the tilt equation "
+             "leaves only v_s = 0 (exact), so for r != 0 the tilt is not held at zero, whatever the "
+             "wiring (eq. (10)); the bound below depends on the wiring. The steady "
+             "motions: theta_s = -atan(v_s^2 tan(phi_e)/(b g)) (eq. (10)) and, with k_v = -1/(3 "
+             f"c2), omega_cv = 6, omega_c = 3, r = {facts['r(v_s)']}; to second order r = v_s + "
+             "K v_s^2, K = 3 c2 k tan(phi_e)/(2 b g), real v_s only for r >= -1/(4 K) = "
+             f"{facts['bound']} = {cr['bound']:.5f} m/s (k = 31, phi_e = pi/4; the exact fold of "
+             f"r(v_s) is {cr['fold']:.5f} m/s at v_s = {cr['v_fold']:.4f} m/s, theta_s = "
+             f"{cr['theta_s at fold']:.5f} rad). At r = {cr['r']} m/s the two steady motions are "
+             f"v_s = {good['v_s']:.4f} m/s, theta_s = {good['theta_s']:.6f} rad (stable: largest "
+             f"real part of the closed-loop poles {good['margin']:.3f} 1/s, the integrators' "
+             f"structural s = 0 left out) and v_s = {bad['v_s']:.4f} m/s (unstable, "
+             f"{bad['margin']:.3f} 1/s): the speed does not settle at the reference. Nonlinear "
+             "simulation (RK4, dt = 5 ms, 120 s from rest at phi_e = pi/4, multi-section to "
+             f"1e-3): the bicycle stays up for r >= {fold_hi:.4f} and falls for r <= "
+             f"{fold_lo:.4f} m/s, bracketing the bound.")
     return C

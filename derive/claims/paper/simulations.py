@@ -105,3 +105,32 @@ def sec5_simulation():
     p = _params()
     v = np.array([-3.0, 1.0, 3.0, 7.0, 15.0])
     return v, loops.simulate_sec5(v, p, stepper(p))["stable"]
+
+
+def falls_at_constant_reference(speeds, p=None, t_end=120.0):
+    """For each constant speed reference in ``speeds`` (m/s; the Sec. 4 loop from rest at
+    phi_e), whether the bicycle falls within ``t_end`` s, and the final (theta, v_r) of those
+    that do not."""
+    p = _params() if p is None else dict(p)
+    r = np.asarray(speeds, dtype=float)
+    res = loops.simulate_rocking(r, p, stepper(p), half_period=2 * t_end, t_end=t_end,
+                                 record=True)
+    return ~res["stable"], res["x"][-1][:, 0], res["x"][-1][:, 3]
+
+
+@functools.lru_cache(maxsize=None)
+def constant_reference_bound(lo=-0.2, hi=-0.05, tol=1e-3, points=5, t_end=120.0):
+    """The constant speed reference (m/s, negative) below which the Sec. 4 loop falls, by
+    multi-section of [lo, hi] (lo falls, hi stays up) on simulations of ``t_end`` s: (lo, hi)
+    bracketing it to ``tol``. A reference just beyond the bound passes the vanished steady
+    motion slowly, so the bracket can sit slightly below the symbolic bound."""
+    fell, _, _ = falls_at_constant_reference([lo, hi], t_end=t_end)
+    if not fell[0] or fell[1]:
+        raise ValueError(f"constant references {lo}, {hi} do not bracket the fall")
+    while hi - lo > tol:
+        r = np.linspace(lo, hi, points + 2)[1:-1]
+        fell, _, _ = falls_at_constant_reference(r, t_end=t_end)
+        up = np.flatnonzero(~fell)
+        j = up[0] if up.size else points
+        lo, hi = (r[j - 1] if j > 0 else lo), (r[j] if j < points else hi)
+    return float(lo), float(hi)

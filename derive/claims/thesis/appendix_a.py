@@ -82,7 +82,8 @@ def claims():
         literal = hand.to_benchmark(defn, reading=False)
         literal_unmapped = any(sym in literal.free_symbols for sym in pz.READING)
         read_ok = zero(hand.to_benchmark(defn) - hp[key])
-        verdict = "typo" if (literal_unmapped and read_ok) else ("holds" if read_ok else "wrong")
+        # undefined single-barred symbols, the defined ones evidently meant: the value is kept
+        verdict = "notation" if (literal_unmapped and read_ok) else ("holds" if read_ok else "wrong")
         out.append(claim(
             id_, where, text, verdict,
             correct=sp.latex(defn.xreplace(pz.READING)), sympy_form=str(defn.xreplace(pz.READING)),
@@ -90,8 +91,9 @@ def claims():
             note=f"Printed with single-barred components (F_{{ybar y}}, F_{{ybar z}}, F_{{zbar z}}), "
                  f"which the thesis does not define; read as the defined F_{{ybar ybar}}, F_{{ybar "
                  f"zbar}}, F_{{zbar zbar}} (parallel axes, about the mass centre) it is exact: equal "
-                 f"to {about}, computed in derive.hand. The notation may come from the rendering of "
-                 f"the document."))
+                 f"to {about}, computed in derive.hand. The value is unchanged under that reading, "
+                 f"hence notation, not typo. The notation may come from the rendering of the "
+                 f"document."))
     nu_ok = zero(hand.to_benchmark(pz.nu_def) + lin["K0"][0, 1])
     out.append(claim(
         "thesis:A.nu", "App. A, last bullet", r"\nu = m_f d + \frac{c_f}{c_w} m_t \bar l_t",

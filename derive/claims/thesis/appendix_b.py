@@ -7,7 +7,7 @@ import sympy as sp
 
 from ... import charpoly, hand
 from ...references import pozza2009 as pz
-from .. import Claim
+from .. import Claim, Part
 from .checks import hand_zero, zero
 from .ledger import SOURCE, TESTS, claim, fmt
 from .reference import benchmark_point, num, ours
@@ -66,22 +66,35 @@ def claims():
     diff = sp.factor(sp.expand(_speed_scaled(c2_read - c2_fixed)))
     hand_ok = hand_zero(pz.c0 + pz.V**2 * c2_fixed - thesis_coefs[2])
     c2_diff_num = num(hand.to_benchmark(c2_read) - coef["c2"], pt)
-    verdict = "typo" if (c0_ok and not c2_read_ok and c2_fixed_ok and hand_ok) else \
-        ("holds" if (c0_ok and c2_read_ok and not c2_literal_has_bad) else "wrong")
+    c2_num = num(coef["c2"], pt)
     gamma_fixed = pz.c0 + pz.V**2 * c2_fixed
+    parts = (
+        Part("c0", "holds" if c0_ok else "wrong",
+             f"exact, equals c0 of derive.charpoly ({fmt(num(coef['c0'], pt))} at the benchmark)"),
+        Part("c2, 'm_t h_t T-bar_yz'",
+             "notation" if (c2_literal_has_bad and c2_fixed_ok) else
+             ("holds" if not c2_literal_has_bad else "wrong"),
+             "the bar is moved from h_t to T_yz (neither h_t nor T-bar_yz is defined); read as the "
+             "defined m_t h-bar_t T_yz, as the same product is printed in beta, the value is "
+             "unchanged"),
+        Part("c2, the last term (c_f/c_w)^2 H_f^2/V^2",
+             "typo" if (not c2_read_ok and c2_fixed_ok and hand_ok) else
+             ("holds" if c2_read_ok else "wrong"),
+             f"det C gives (c_f/c_w)^2 H_t^2/V^2 (det C = (H_f cos(lam) + (c_f/c_w) H_t)^2 - ...): "
+             f"printed minus correct c2 = {sp.sstr(diff)} (h = H/V), {c2_diff_num:.6g} kg^2 m^2 of "
+             f"c2 = {fmt(c2_num)} at the benchmark ({abs(c2_diff_num) / c2_num:.1e} relative), so "
+             f"the printed gamma is off by (c_f/c_w)^2 (H_f^2 - H_t^2) = {c2_diff_num:.6g} kg^2 m^2 "
+             f"x V^2: a changed factor, the intent (det C) clear"),
+    )
     out.append(claim(
         "thesis:B.gamma", "App. B, gamma",
         r"\gamma = M * K + \det C = c_0 + c_2V^2 = [\dots] + V^2[\frac{H_f^2}{V^2}\cos^2\lambda + \dots"
         r" + \frac{\cos\lambda}{c_w}\frac{c_f}{c_w}(T_{yy}m_t\bar l_t + m_t h_t\bar T_{yz}) + "
         r"(\frac{c_f}{c_w})^2(\frac{H_t}{V}m_t\bar h_t + \frac{H_f^2}{V^2})]",
-        verdict, correct=sp.latex(gamma_fixed), sympy_form=str(gamma_fixed),
-        test="test_appendix_B_coefficients",
-        note=f"Parts: c0 holds (exact, equals c0 of derive.charpoly). c2: (i) 'm_t h_t T-bar_yz' has "
-             f"its bar moved, read m_t h-bar_t T_yz; (ii) the last term has H_f^2/V^2 where det C gives "
-             f"H_t^2/V^2 (det C = (H_f cos(lam) + (c_f/c_w) H_t)^2 - ...): printed minus correct = "
-             f"{sp.sstr(diff)} (h = H/V), {c2_diff_num:.6g} kg^2 m^4 at the benchmark "
-             f"(c2 = {fmt(num(coef['c2'], pt))}). With both fixed it is exact: equals M * K + det C "
-             f"of App. A in Hand's symbols and, mapped, c2 of derive.charpoly."))
+        "", correct=sp.latex(gamma_fixed), sympy_form=str(gamma_fixed),
+        test="test_appendix_B_coefficients", parts=parts,
+        note="With both parts of c2 fixed it is exact: equals M * K + det C of App. A in Hand's "
+             "symbols and, mapped, c2 of derive.charpoly."))
     # delta
     d1_ok = mapped_equal(pz.d1, "d1")
     d3_ok = mapped_equal(pz.d3, "d3")
@@ -101,19 +114,24 @@ def claims():
     e2_ok = mapped_equal(pz.e2, "e2")
     star_kk = hand_zero(charpoly.star(Kx, Kx) - pz.epsilon)
     det_k = hand_zero(charpoly.det2(Kx) - pz.epsilon)
-    verdict = "typo" if (e0_ok and e2_ok and det_k and not star_kk) else \
-        ("holds" if (e0_ok and e2_ok and star_kk) else "wrong")
+    parts = (
+        Part("the label 'K * K'",
+             "typo" if (det_k and not star_kk) else ("holds" if star_kk else "wrong"),
+             "K * K is twice det K (ch. 3: det a = a * a / 2), and (3.5) defines epsilon = det K: "
+             "a changed factor 2, the intent (det K) clear"),
+        Part("the expansion e0 + e2 V^2", "holds" if (e0_ok and e2_ok and det_k) else "wrong",
+             f"exact: it is det K, and e0, e2 equal those of derive.charpoly "
+             f"({fmt(num(coef['e0'], pt))}, {fmt(num(coef['e2'], pt))} at the benchmark); no V^4 "
+             f"term (det K2 = 0)"),
+    )
     out.append(claim(
         "thesis:B.epsilon", "App. B, epsilon",
         r"\epsilon = K * K = e_0 + e_2V^2 = g^2[m_t\bar h_t\sin\lambda m_fd - m_f^2d^2 + \frac{c_f}{c_w}"
         r"(m_t^2\bar h_t\bar l_t\sin\lambda - 2m_fdm_t\bar l_t) - (\frac{c_f}{c_w})^2(m_t^2\bar l_t^2)] "
         r"+ V^2g[\frac{\cos\lambda}{c_w}(-m_t\bar h_t\frac{H_f}{V}\sin\lambda + \frac{H_t}{V}m_fd) + "
         r"\frac{\cos\lambda}{c_w}\frac{c_f}{c_w}(\frac{H_t}{V}m_t\bar l_t)]",
-        verdict, correct=r"\epsilon = \det K = \tfrac{1}{2} K * K = " + sp.latex(pz.epsilon),
-        sympy_form=str(pz.epsilon), test="test_appendix_B_coefficients",
-        note=f"'K * K' is twice det K (ch. 3: det a = a * a / 2); the expansion is det K and is exact: "
-             f"e0, e2 equal those of derive.charpoly ({fmt(num(coef['e0'], pt))}, "
-             f"{fmt(num(coef['e2'], pt))} at the benchmark); no V^4 term (det K2 = 0)."))
+        "", correct=r"\epsilon = \det K = \tfrac{1}{2} K * K = " + sp.latex(pz.epsilon),
+        sympy_form=str(pz.epsilon), test="test_appendix_B_coefficients", parts=parts))
     # r4, r2, r0
     sy = sp.symbols("a0 b1 c0 c2 d1 d3 e0 e2")
     printed_r = pz.hurwitz_r(*sy)

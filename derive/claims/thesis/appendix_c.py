@@ -8,7 +8,7 @@ import sympy as sp
 
 from ... import hand
 from ...references import pozza2009 as pz
-from .. import Claim
+from .. import Claim, Part
 from .checks import zero
 from .ledger import SOURCE, TESTS, claim, fmt
 from .reference import B, made, num, ours, primitive, v
@@ -45,14 +45,20 @@ def _appendix_c():
         r"\alpha = T_{yy}F'_{\lambda\lambda} - (F'_{\lambda y})^2 = T_{yy}F_{\bar zz} - (F_{\bar yz})^2 = "
         r"(m_r\bar h_r^2 + R_{\bar yy} + m_f\bar h_f^2)F_{\bar zz} + (F_{\bar yy}F_{\bar zz} - "
         r"F_{\bar yz}^2) > 0",
-        "typo" if (chain_ok and literal_bad) else ("holds" if chain_ok else "wrong"),
+        "", parts=(
+            Part("the chain of forms", "holds" if chain_ok else "wrong",
+                 "exact: every form, mapped, equals a0 of derive.charpoly with lam = c = 0, xH = w "
+                 "(d = 0), IRyy = IFyy = 0"),
+            Part("the single-barred components (R_{ybar y}, F_{zbar z}, ...)",
+                 "notation" if (chain_ok and literal_bad) else "holds",
+                 "not defined by the thesis; read as the defined doubly barred ones (see "
+                 "thesis:A.F-lambda-y) the value is unchanged"),
+            Part("'> 0'", "holds",
+                 "F_yy F_zz - F_yz^2 >= 0 (front tensor positive semidefinite) and the first term "
+                 "> 0")),
         correct=" = ".join(sp.latex(x.xreplace(pz.READING)) for x in pz.C_alpha) + " > 0",
         sympy_form=str(pz.C_alpha[2].xreplace(pz.READING)),
-        test="test_appendix_C_primitive",
-        note="Exact: every form of the chain, mapped, equals a0 of derive.charpoly with lam = c = 0, "
-             "xH = w (d = 0), IRyy = IFyy = 0. Positive: F_yy F_zz - F_yz^2 >= 0 (front tensor positive "
-             "semidefinite) and the first term > 0. Printed with single-barred components (R_{ybar y}, "
-             "F_{zbar z}, ...), read as the defined doubly barred ones (see thesis:A.F-lambda-y)."))
+        test="test_appendix_C_primitive"))
     # beta: counterexample with a physical front frame (a slender rod tilted by t from vertical)
     first_ok = zero(mapped(pz.C_beta_first, prim) - beta_ours)
     bracket_ok = zero(mapped(pz.C_beta_bracketed, prim) - beta_ours)
@@ -60,36 +66,44 @@ def _appendix_c():
     cex = beta_counterexample()
     b_cex = num(beta_ours.xreplace({v: 1}), cex)
     b_bench = num(beta_ours.xreplace({v: 1}), made(prim))
-    verdict = "typo" if (first_ok and bracket_ok and not literal_ok) else \
-        ("holds" if literal_ok else "wrong")
-    if verdict == "holds" and b_cex < 0:
-        verdict = "needs-assumption"
+    single_bar = any(s_ in pz.C_beta_bracketed.free_symbols for s_ in pz.READING)
+    parts = (
+        Part("the first form V/c_w (T_yy F''_lz - T_yz F'_ly)", "holds" if first_ok else "wrong",
+             "exact, equals b1 V of derive.charpoly for the primitive bicycle"),
+        Part("the brackets of the second form",
+             "typo" if (bracket_ok and not literal_ok) else ("holds" if literal_ok else "wrong"),
+             "unbalanced: read literally (the bracket closing after the first term, the other two "
+             "terms outside V/c_w) the value changes; with all three terms inside V/c_w [...] it is "
+             "exact"),
+        Part("the single-barred components", "notation" if (bracket_ok and single_bar) else "holds",
+             "as in thesis:C.alpha"),
+        Part("'> 0'", "needs-assumption" if b_cex < 0 < b_bench else "holds",
+             f"true only for suitable parameters (the thesis, ch. 3.2: 'typical values of the "
+             f"masses', as thesis:3.2-primitive-signs says): b1 = {fmt(b_bench)} for the benchmark "
+             f"made primitive, but b1 = {fmt(b_cex)} < 0 for the same bicycle with a front frame "
+             f"that is a slender rod (IHxx = I cos^2 t, IHzz = I sin^2 t, IHxz = I sin t cos t, "
+             f"I = 3/10 kg m^2, tan(t/2) = 1/40) and a light front wheel (IFxx = 1/1000 kg m^2): "
+             f"the term (-R_yz + m_r h_r l_r + m_f h_f(l_f + c_w)) F_yz can outweigh the others"),
+    )
     out.append(claim(
         "thesis:C.beta", "App. C, beta",
-        pz.C_beta_text, verdict,
+        pz.C_beta_text, "", parts=parts,
         correct=sp.latex(pz.C_beta_bracketed.xreplace(pz.READING)) + r" > 0 \text{ only for suitable "
         r"parameters}", sympy_form=str(pz.C_beta_bracketed.xreplace(pz.READING)),
-        test="test_appendix_C_primitive",
-        note=f"Parts: the first form holds (exact, equals b1 V of derive.charpoly for the primitive "
-             f"bicycle); the second has unbalanced brackets: read with all three terms inside "
-             f"V/c_w [...] it is exact, read literally (the bracket closing after the first term) it is "
-             f"not; single-barred components as in thesis:C.alpha. '> 0' needs an assumption on the "
-             f"parameters (the thesis: 'typical values of the masses'): b1 = {fmt(b_bench)} for the "
-             f"benchmark made primitive, but b1 = {fmt(b_cex)} < 0 for the same bicycle with a front "
-             f"frame that is a slender rod (IHxx = I cos^2 t, IHzz = I sin^2 t, IHxz = I sin t cos t, "
-             f"I = 3/10 kg m^2, tan(t/2) = 1/40) and a light front wheel (IFxx = 1/1000 kg m^2): the "
-             f"term (-R_yz + m_r h_r l_r + m_f h_f(l_f + c_w)) F_yz can outweigh the others."))
+        test="test_appendix_C_primitive"))
     dl_ok = zero(mapped(pz.C_delta, prim) - delta_ours)
     dl_bad = any(s_ in pz.C_delta.free_symbols for s_ in pz.READING)
     out.append(claim(
         "thesis:C.delta", "App. C, delta",
         r"\delta = -\frac{V}{c_w}F_{\bar zz}gm_t\bar h_t < 0",
-        "typo" if (dl_ok and dl_bad) else ("holds" if dl_ok else "wrong"),
+        "", parts=(
+            Part("the expression", "holds" if dl_ok else "wrong",
+                 "exact: equals d1 V + d3 V^3 of derive.charpoly for the primitive bicycle (d3 = 0)"),
+            Part("F_{zbar z}", "notation" if (dl_ok and dl_bad) else "holds",
+                 "for the defined F_{zbar zbar} (see thesis:C.alpha), the value unchanged"),
+            Part("'< 0'", "holds", "for V > 0, since F_zz > 0, h_t > 0, m_t > 0")),
         correct=sp.latex(pz.C_delta.xreplace(pz.READING)) + " < 0",
-        sympy_form=str(pz.C_delta.xreplace(pz.READING)), test="test_appendix_C_primitive",
-        note="Exact: equals d1 V + d3 V^3 of derive.charpoly for the primitive bicycle (d3 = 0); "
-             "negative for V > 0 since F_zz > 0, h_t > 0, m_t > 0. Printed with F_{zbar z} for "
-             "F_{zbar zbar} (see thesis:C.alpha)."))
+        sympy_form=str(pz.C_delta.xreplace(pz.READING)), test="test_appendix_C_primitive"))
     ep_ok = zero(eps_ours)
     out.append(claim(
         "thesis:C.epsilon", "App. C, epsilon", r"\epsilon = 0", "holds" if ep_ok else "wrong",
@@ -105,14 +119,21 @@ def _appendix_c():
         "thesis:C.delta-wheels", "App. C, delta with H_t, H_f > 0",
         r"\delta = V^3(\frac{1}{c_w}\frac{H_f}{V}m_t\bar h_t + \frac{1}{c_w}\frac{H_fH_t}{V^2}) - "
         r"\frac{V}{c_w}F_{\bar zz}gm_t\bar h_t > 0",
-        "typo" if (dw_ok and dl_bad) else ("needs-assumption" if dw_ok else "wrong"),
+        "", parts=(
+            Part("the expression", "holds" if dw_ok else "wrong",
+                 "exact: equals d1 V + d3 V^3 of derive.charpoly with lam = c = 0, d = 0, the "
+                 "wheels' spin inertias kept"),
+            Part("F_{zbar z}", "notation" if (dw_ok and dl_bad) else "holds",
+                 "for the defined F_{zbar zbar} (see thesis:C.alpha), the value unchanged"),
+            Part("'> 0'", "needs-assumption" if (d1n < 0 < d3n) else "holds",
+                 f"unqualified in App. C, but false at low speed: delta = V (d1 + d3 V^2) with "
+                 f"d1 < 0 < d3, so delta > 0 only for V^2 > -d1/d3; for the benchmark made "
+                 f"primitive with its wheels delta > 0 only for V > {vstar:.4f} m/s (delta < 0 "
+                 f"below). Ch. 3.2 qualifies it ('delta becomes positive for large speeds', the "
+                 f"conditions 'verified for suitable speeds V'), leaving the speed open")),
         correct=sp.latex(pz.C_delta_wheels.xreplace(pz.READING)) + r" > 0 \iff V^2 > \frac{g\, m_t "
         r"\bar h_t F_{\bar z\bar z}}{\frac{H_f}{V}(m_t \bar h_t + \frac{H_t}{V})}",
-        sympy_form=str(pz.C_delta_wheels.xreplace(pz.READING)), test="test_appendix_C_primitive",
-        note=f"Parts: the expression is exact (equals d1 V + d3 V^3 of derive.charpoly with lam = c = 0, "
-             f"d = 0, spin inertias kept), printed with F_{{zbar z}} (see thesis:C.alpha); '> 0' needs "
-             f"V above a threshold, which App. C omits (ch. 3.2 says 'for large speeds'): for the "
-             f"benchmark made primitive with its wheels, delta > 0 only for V > {vstar:.4f} m/s."))
+        sympy_form=str(pz.C_delta_wheels.xreplace(pz.READING)), test="test_appendix_C_primitive"))
     eps_w = ours_at("e0", prim_w) + ours_at("e2", prim_w) * v**2
     out.append(claim(
         "thesis:C.epsilon-wheels", "App. C, epsilon with H_t, H_f > 0", r"\epsilon = 0",
@@ -125,17 +146,22 @@ def _appendix_c():
         verdict="unverifiable", correct="", test=TESTS + "test_unverifiable_references",
         note="Hand's thesis [4] is not available; the printed delta itself: thesis:C.delta."))
     # ch. 3.2 statements
-    a_pos = True      # alpha > 0: thesis:C.alpha (positive definite front tensor)
-    prim_signs = ("needs-assumption" if (b_cex < 0 and dl_ok and ep_ok and zero(eps_w)) else "holds")
     out.append(claim(
         "thesis:3.2-primitive-signs", "ch. 3.2",
         "For the primitive model alpha, beta > 0, delta < 0, epsilon = 0 for all values of the speed; "
         "with H_t, H_f > 0: alpha, beta > 0, epsilon = 0 (conditions verified numerically in [4] 'for "
         "suitable speeds V and typical values of the masses').",
-        prim_signs if a_pos else "wrong", test="test_appendix_C_primitive",
-        note=f"alpha > 0, delta < 0, epsilon = 0 hold for every primitive bicycle (exact, thesis:C.alpha, "
-             f"thesis:C.delta, thesis:C.epsilon); beta > 0 only for suitable parameters, as the thesis "
-             f"itself says: b1 = {fmt(b_cex)} for the counterexample of thesis:C.beta."))
+        "", test="test_appendix_C_primitive", parts=(
+            Part("alpha > 0", "holds", "every primitive bicycle (thesis:C.alpha)"),
+            Part("beta > 0", "needs-assumption" if b_cex < 0 < b_bench else "holds",
+                 f"only for suitable parameters, as the thesis itself says ('typical values of the "
+                 f"masses'): b1 = {fmt(b_bench)} for the benchmark made primitive, "
+                 f"b1 = {fmt(b_cex)} for the counterexample of thesis:C.beta"),
+            Part("delta < 0", "holds" if dl_ok else "wrong",
+                 "every primitive bicycle at V > 0 (thesis:C.delta)"),
+            Part("epsilon = 0, with and without the wheels' spin",
+                 "holds" if (ep_ok and zero(eps_w)) else "wrong",
+                 "exact (thesis:C.epsilon, thesis:C.epsilon-wheels)"))))
     out.append(claim(
         "thesis:3.2-never-stable", "ch. 3.2", "\"Therefore this model is never stable.\"",
         "holds" if ep_ok else "wrong", test="test_appendix_C_primitive",
@@ -178,8 +204,15 @@ def epsilon_positive_claim():
     for label, upd in (("lambda > 0", {B["lam"]: lam_t}), ("lambda < 0", {B["lam"]: -lam_t}),
                        ("c_f > 0", {B["c"]: sp.Rational(8, 100)}), ("c_f < 0", {B["c"]: -sp.Rational(8, 100)}),
                        ("d > 0", {B["xH"]: w_ + sp.Rational(5, 100)}),
-                       ("d < 0", {B["xH"]: w_ - sp.Rational(5, 100)})):
+                       ("d < 0", {B["xH"]: w_ - sp.Rational(5, 100)}),
+                       ("c_f > 0, d = 0", {B["c"]: sp.Rational(8, 100)}),
+                       ("c_f < 0, d = 0", {B["c"]: -sp.Rational(8, 100)})):
         pt = {**base, **upd}
+        if label.endswith("d = 0"):
+            # the other reading of 'c_f != 0': the front mass centre moved with the axis, so that
+            # d = x_A - w - c stays 0 (lam = 0): x_A = w + c, by moving the front frame's xH
+            mH, mF = pt[B["mH"]], pt[B["mF"]]
+            pt[B["xH"]] = ((w_ + upd[B["c"]]) * (mH + mF) - w_ * mF) / mH
         # hold the other two of (lambda, c_f, d) at zero: for lambda != 0 keep d = 0 by moving xH
         if B["lam"] in upd:
             lam_v = upd[B["lam"]]
@@ -197,17 +230,21 @@ def epsilon_positive_claim():
         vth = float(np.sqrt(-e0n / e2n)) if (e2n > 0 and e0n < 0) else None
         cases[label] = dict(d=d_v, c_f=cf_v, e0=e0n, e2=e2n, positive=pos, threshold=vth)
     parts_wrong = not cases["lambda > 0"]["positive"] and cases["lambda < 0"]["positive"]
-    signs_matter = (not cases["c_f < 0"]["positive"] and cases["c_f > 0"]["positive"]
-                    and not cases["d < 0"]["positive"] and cases["d > 0"]["positive"])
+    signs_matter = all(not cases[f"{x} < 0{r}"]["positive"] and cases[f"{x} > 0{r}"]["positive"]
+                       for x, r in (("c_f", ""), ("c_f", ", d = 0"), ("d", "")))
     verdict = "wrong" if parts_wrong else ("needs-assumption" if signs_matter else "holds")
 
     def desc(label):
         c = cases[label]
+        held = f" (d = {fmt(c['d'], 3)} m)" if label in ("c_f > 0", "c_f < 0") else ""
         if not c["positive"]:
-            return f"{label}: epsilon < 0 at every V > 0 (e0 = {c['e0']:.4g}, e2 = {c['e2']:.4g})"
+            return (f"{label}{held}: epsilon < 0 at every V > 0 (e0 = {c['e0']:.4g}, "
+                    f"e2 = {c['e2']:.4g})")
         if c["threshold"]:
-            return f"{label}: epsilon > 0 for V > {c['threshold']:.4f} m/s"
-        return f"{label}: epsilon > 0 at every V > 0"
+            return f"{label}{held}: epsilon > 0 for V > {c['threshold']:.4f} m/s"
+        return f"{label}{held}: epsilon > 0 at every V > 0"
+    first = ("lambda > 0", "lambda < 0", "c_f > 0", "c_f < 0", "d > 0", "d < 0")
+    other = ("c_f > 0, d = 0", "c_f < 0, d = 0")
     return claim(
         "thesis:3.2-epsilon-positive", "ch. 3.2, last paragraph",
         "\"In [4] one finds that epsilon becomes positive, for example, with a steer-axis tilt lambda "
@@ -217,12 +254,18 @@ def epsilon_positive_claim():
         correct=r"\epsilon = e_0 + e_2 V^2 > 0 \text{ (for large } V\text{) with only } \lambda < 0,"
                 r"\ \text{or only } c_f \bar l_t > 0,\ \text{or only } d > 0",
         test="test_section32_epsilon_positive",
-        note="From the primitive bicycle with wheels (lambda = c_f = d = 0, epsilon = 0), one of "
-             "(lambda, c_f, d) at a time made nonzero, the others held at zero, on derive.charpoly's "
-             "e0 + e2 V^2 (the benchmark's masses and wheels): " + "; ".join(desc(k) for k in cases)
+        note="From the primitive bicycle with wheels (lambda = c_f = d = 0, epsilon = 0: the "
+             "benchmark's masses and wheels with lam = c = 0 and the front frame's mass centre at "
+             "xH = w), one of the geometry parameters changed at a time, on derive.charpoly's "
+             "e0 + e2 V^2. The cases: lambda: lam = +-pi/10 with c = 0 and xH moved so that d "
+             "stays 0; c_f: trail c = +-0.08 m with lam = 0 and the front mass centre kept at x = w "
+             "(xH = w), so that d = x_A - w - c = -c moves with it (c_f and d change together); d: "
+             "xH = w +-0.05 m with lam = c = 0. Results: " + "; ".join(desc(k) for k in first)
+             + ". The other reading of the c_f cases, c_f alone with the front mass centre moved "
+             "with the steer axis (x_A = w + c, so d = 0): " + "; ".join(desc(k) for k in other)
              + ". By App. B's own expansion: lambda alone gives epsilon = -V^2 g (cos lambda sin lambda"
-             " / c_w) m_t h_t H_f/V, negative for lambda > 0; c_f alone gives e2 = g (c_f/c_w^2) H_t/V "
-             "m_t l_t; d alone e2 = g H_t/V m_f d / c_w, while e0 < 0. So a positive tilt (the usual "
+             " / c_w) m_t h_t H_f/V, negative for lambda > 0; c_f alone (d = 0) gives e0 = -g^2 (c_f/c_w)^2 "
+             "m_t^2 l_t^2 < 0, e2 = g (c_f/c_w^2) H_t/V m_t l_t; d alone e2 = g H_t/V m_f d / c_w, while e0 < 0. So a positive tilt (the usual "
              "one) alone does not make epsilon positive, and c_f, d must be positive (front contact "
              "behind the axis, front mass centre ahead of it).")
 

@@ -1,18 +1,64 @@
-"""Ch. 1.3 of Pozza (2009), "Dinamica della bicicletta" (printed forms:
-derive.references.pozza2009): degrees of freedom, the tangent coordinates the constraints leave,
-the rolling constraints of the rear wheel; checked on the nonlinear model of derive.models.whipple."""
+"""Ch. 1.2-1.3 of Pozza (2009), "Dinamica della bicicletta" (printed forms:
+derive.references.pozza2009): the reference point of l_f, which only App. A fixes (by derive.hand);
+degrees of freedom, the tangent coordinates the constraints leave, the rolling constraints of the
+rear wheel, checked on the nonlinear model of derive.models.whipple."""
 
 import sympy as sp
 
+from ... import hand
+from ...references import pozza2009 as pz
+from .checks import zero
 from .ledger import claim
-from .reference import B, model, whipple
+from .reference import B, benchmark_point, model, num, whipple
+
+
+def lf_readings():
+    """App. A's T_yz, T_zz and F''_lz under the two readings of ch. 1.2's l_f: measured from the
+    front contact (derive.hand) and, as 'similarly' to l_t says, from the rear contact
+    (l_f + c_w in derive.hand's terms). Returns {name: (front reading exact, rear reading minus
+    the true value at the benchmark)} and l_f at the benchmark under both readings."""
+    hp = hand._cached_parameters()
+    pt = benchmark_point()
+    rear = {pz.l_f: pz.l_f + pz.c_w}
+    out = {}
+    for name, defn, key in (("T_yz", pz.T_yz_def, pz.T_yz), ("T_zz", pz.T_zz_def, pz.T_zz),
+                            ("F''_lz", pz.F_lz_def, pz.F_lz)):
+        front_ok = zero(hand.to_benchmark(defn) - hp[key])
+        rear_off = num(hand.to_benchmark(defn.xreplace(rear)) - hp[key], pt)
+        out[name] = (front_ok, rear_off)
+    lf = num(hp[pz.l_f], pt)
+    return out, (lf, lf + num(hp[pz.c_w], pt))
+
+
+def _lf_claim():
+    """ch. 1.2: l_f 'similarly' to l_t, against the (c_w + l_f) of App. A."""
+    res, (lf_front, lf_rear) = lf_readings()
+    front_ok = all(ok for ok, _ in res.values())
+    rear_wrong = all(abs(off) > 1e-3 for _, off in res.values())
+    return claim(
+        "thesis:1.2-l_f", "ch. 1.2, the parameters (fig. 1.4), and App. A",
+        "\"l_t: the horizontal distance between the rear contact point and the mass centre of the "
+        "system ... Similarly one defines l_f and h_f, l_r and h_r with reference to the front and "
+        "rear systems alone\"; App. A writes c_w + l_f in T_yz, T_zz and F''_lz.",
+        "needs-assumption" if (front_ok and rear_wrong) else ("holds" if front_ok else "wrong"),
+        correct=r"\bar l_f = y_{\bar P_f} - y_{P_f}\ \text{(from the front contact, so that } "
+                r"c_w + \bar l_f \text{ is the front mass centre's distance from the rear contact)}",
+        test="test_chapter1_lf_reference_point",
+        note="Ch. 1.2 does not say from which point l_f is measured, and 'similarly' to l_t reads "
+             "as from the rear contact; App. A needs it from the front contact: with that reading "
+             "T_yz, T_zz and F''_lz are exact (derive.hand, which takes this reading; l_f = "
+             f"{lf_front:.5f} m at the benchmark, the front mass centre just behind the front "
+             f"contact), with l_f from the rear contact ({lf_rear:.5f} m) they are off by "
+             + ", ".join(f"{off:.4g}" for _, off in res.values())
+             + " kg m^2 (T_yz, T_zz, F''_lz) at the benchmark. The choice decides "
+             "whether App. A holds; it is not written anywhere in the thesis.")
 
 
 def claims():
-    """The claims of ch. 1.3, in ledger order."""
+    """The claims of ch. 1.2 and 1.3, in ledger order."""
     m = model()
     q, u = m.q, m.u
-    out = []
+    out = [_lf_claim()]
     # degrees of freedom
     A = m.constraint_matrix
     q_e = {qi: 0 for qi in q}

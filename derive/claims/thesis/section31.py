@@ -11,9 +11,10 @@ import sympy as sp
 
 from ... import charpoly
 from .checks import generic_matrix, zero
+from .. import Part
 from .ledger import claim, fmt
 from .quartics import fact_conditions, hurwitz_minors, lienard_chipart, random_quartics
-from .reference import B, benchmark_point, num, ours, v
+from .reference import B, benchmark_point, made, num, ours, v
 
 
 @functools.lru_cache(maxsize=None)
@@ -206,12 +207,26 @@ def _section312():
         "gives alpha w^4 - i beta w^3 - gamma w^2 + i delta w + epsilon = 0, hence gamma delta beta = "
         "alpha delta^2 + epsilon beta^2). Leaving the stable region along a curve happens where "
         "tilde Delta_4 = 0 and/or epsilon = 0; entering it where one of them is zero and the other >= 0.",
-        "holds" if (cross_ok and sub_ok) else "wrong", test="test_section312_crossings",
-        note="Exact: (3.5) at lambda = i w is as printed, and every quartic alpha (s^2 + w^2)(s^2 + "
-             "p s + q) has tilde Delta_4 = 0 identically; on bicycles the closed-form boundaries "
-             "(roots of epsilon and of r4 V^4 + r2 V^2 + r0) match an eigenvalue scan (test). The "
-             "printed 'una, fra tilde Delta_4 = 0 e epsilon, e nulla' is read as 'one of tilde "
-             "Delta_4 and epsilon is zero'."))
+        "", test="test_section312_crossings", parts=(
+            Part("item 1: a real root through 0 needs epsilon = 0", "holds",
+                 "lambda = 0 in (3.5) leaves epsilon"),
+            Part("item 2: a pair through the imaginary axis needs tilde Delta_4 = 0",
+                 "holds" if (cross_ok and sub_ok) else "wrong",
+                 "exact: (3.5) at lambda = i w is as printed, and every quartic alpha (s^2 + w^2)"
+                 "(s^2 + p s + q) has tilde Delta_4 = 0 identically"),
+            Part("leaving and entering the stable region", "holds" if cross_ok else "wrong",
+                 "necessary conditions, from items 1 and 2; the printed 'una, fra tilde Delta_4 = 0 "
+                 "e epsilon, e nulla' is read as 'one of tilde Delta_4 and epsilon is zero'")),
+        note="The thesis states and proves necessary conditions only; the converse, which a reader "
+             "may take from 'this happens when tilde Delta_4 = 0', fails: the proof gives w^2 = "
+             "delta/beta, so a root of tilde Delta_4 is a crossing of the imaginary axis only where "
+             "delta/beta > 0 (a1 a3 > 0 in the notation of (3.6)). Where delta/beta < 0, tilde "
+             "Delta_4 = 0 means that the even part alpha s^4 + gamma s^2 + epsilon and the odd "
+             "part s (beta s^2 + delta) of (3.5) vanish together at the real s = +-a, a^2 = "
+             "-delta/beta: a pair of real roots +-a, not a crossing. " + _crossing_counterexample() + " The kernels therefore "
+             "take a root of r4 V^4 + r2 V^2 + r0 as a weave speed only where a1 a3 > 0 "
+             "(bikegen.linear, generated/c/bikegen_whipple.h); on bicycles these closed-form "
+             "boundaries (and the roots of epsilon) match an eigenvalue scan (test)."))
     roots_eps = -nums["e0"] / nums["e2"]
     xs = np.roots([nums["r4"], nums["r2"], nums["r0"]])
     weave = sorted(float(np.sqrt(x.real)) for x in xs if abs(x.imag) < 1e-12 and x.real > 0)
@@ -227,7 +242,89 @@ def _section312():
              "most three boundary speeds and four regions. Counting both signs of V would double them. "
              f"Benchmark: epsilon = 0 at V = {np.sqrt(roots_eps):.4f} m/s (capsize), tilde Delta_4 = 0 "
              f"at V = {', '.join(f'{x:.4f}' for x in weave)} m/s (weave)."))
+    out.append(_benchmark_interval(nums))
     return out
+
+
+def eigenvalues_at(point, speeds):
+    """The eigenvalues (..., 4) of M q'' + V C1 q' + (g K0 + V^2 K2) q = 0 at ``point`` for each
+    of ``speeds``, from derive.linearize's matrices (numpy)."""
+    lin, _ = ours()
+    M, C1, K0, K2 = (np.array(lin[k].xreplace(point).evalf(30), dtype=float)
+                     for k in ("M", "C1", "K0", "K2"))
+    g = float(point[B["g"]])
+    V = np.asarray(speeds, dtype=float)[..., None, None]
+    Minv = np.linalg.inv(M)
+    top = np.broadcast_to(np.hstack([np.zeros((2, 2)), np.eye(2)]), V.shape[:-2] + (2, 4))
+    bottom = np.concatenate([-Minv @ (g * K0 + V**2 * K2), -Minv @ (V * C1)], axis=-1)
+    return np.linalg.eigvals(np.concatenate([top, bottom], axis=-2))
+
+
+@functools.lru_cache(maxsize=None)
+def crossing_counterexample():
+    """The benchmark with trail c = -0.01 m: the positive roots V of tilde Delta_4 / V^2, delta/beta
+    and the eigenvalues there (all real), as plain numbers."""
+    _, coef = ours()
+    pt = made({B["c"]: -sp.Rational(1, 100)})
+    n = {k: num(e, pt) for k, e in coef.items()}
+    xs = np.roots([n["r4"], n["r2"], n["r0"]])
+    roots = sorted(float(np.sqrt(x.real)) for x in xs if abs(x.imag) < 1e-12 and x.real > 0)
+    out = []
+    for V, ev in zip(roots, eigenvalues_at(pt, roots)):
+        ratio = (n["d1"] * V + n["d3"] * V**3) / (n["b1"] * V)
+        out.append({"V": V, "delta/beta": ratio, "eigenvalues": np.sort(ev.real)[::-1].tolist(),
+                    "max |imag|": float(np.abs(ev.imag).max())})
+    return tuple(out)
+
+
+def _crossing_counterexample():
+    parts = []
+    for r in crossing_counterexample():
+        ev = r["eigenvalues"]
+        parts.append(f"at V = {r['V']:.3f} m/s delta/beta = {r['delta/beta']:.4g} s^-2 and the "
+                     f"eigenvalues are {', '.join(f'{x:.3f}' for x in ev)} 1/s (all real)")
+    return ("Example: the benchmark with trail c = -0.01 m has tilde Delta_4 = 0 at V = "
+            + ", ".join(f"{r['V']:.3f}" for r in crossing_counterexample()) + " m/s, where "
+            + "; ".join(parts) + ".")
+
+
+def benchmark_interval(nums=None):
+    """The benchmark's stable speeds from the closed forms of ch. 3.1.2: (weave, capsize), the
+    weave speed the root of r4 x^2 + r2 x + r0 (x = V^2) with delta/beta > 0, the capsize speed
+    the root of epsilon; and the stable interval of an eigenvalue scan (lo, hi, step)."""
+    if nums is None:
+        pt = benchmark_point()
+        nums = {k: num(e, pt) for k, e in ours()[1].items()}
+    xs = np.roots([nums["r4"], nums["r2"], nums["r0"]])
+    weave = [float(np.sqrt(x.real)) for x in xs if abs(x.imag) < 1e-12 and x.real > 0
+             and (nums["d1"] + nums["d3"] * x.real) / nums["b1"] > 0]
+    capsize = float(np.sqrt(-nums["e0"] / nums["e2"]))
+    speeds = np.linspace(0.0, 10.0, 10001)[1:]
+    stable = eigenvalues_at(benchmark_point(), speeds).real.max(axis=-1) < 0
+    return weave, capsize, (float(speeds[stable].min()), float(speeds[stable].max()),
+                            float(speeds[1] - speeds[0]), bool(np.all(np.diff(
+                                np.flatnonzero(stable)) == 1)))
+
+
+def _benchmark_interval(nums):
+    weave, capsize, (lo, hi, step, connected) = benchmark_interval(nums)
+    ok = (len(weave) == 1 and weave[0] < capsize and connected
+          and abs(lo - weave[0]) <= step and abs(hi - capsize) <= step)
+    return claim(
+        "thesis:3.1.2-benchmark-interval", "ch. 3.1.2, applied to the benchmark of [3]",
+        "Leaving or entering the stable region happens where tilde Delta_4 = 0 or epsilon = 0, so "
+        "as a function of speed the stable set is bounded by their roots (applied to the benchmark "
+        "bicycle of [3], whose coefficients App. B gives).",
+        "holds" if ok else "wrong",
+        correct=rf"{weave[0]:.4f} < V < {capsize:.4f}\ \text{{m/s}}" if weave else "",
+        test="test_section312_benchmark_interval",
+        note=f"On derive.charpoly's coefficients at the benchmark: tilde Delta_4 = 0 with "
+             f"delta/beta > 0 (a crossing) at the weave speed V = {weave[0]:.4f} m/s, epsilon = 0 "
+             f"at the capsize speed V = {capsize:.4f} m/s; the benchmark is stable for "
+             f"{weave[0]:.4f} < V < {capsize:.4f} m/s and for no other V in (0, 10] m/s: an "
+             f"eigenvalue scan of M, C1, K0, K2 (derive.linearize, numpy, step {step:g} m/s) is "
+             f"stable on one interval, from {lo:.3f} to {hi:.3f} m/s. The test compares both ends "
+             f"with the published 4.2924, 6.0243 m/s (Meijaard et al. 2007).")
 
 
 def claims():
