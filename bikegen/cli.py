@@ -149,25 +149,93 @@ def progress(done, total, label, stream=None):
 
 
 # -- models and bicycles -----------------------------------------------------------------------
+def linear_models():
+    """{command-line name: registry name} of the models with a linear analysis: the registry's
+    names, and for a model ``whipple_<x>`` also ``<x>`` with hyphens (``rider-lean``)."""
+    import bikegen
+    out = {}
+    for name, analyses in bikegen.models().items():
+        if "linear" in analyses:
+            out[name] = name
+            if name.startswith("whipple_"):
+                out[name[len("whipple_"):].replace("_", "-")] = name
+    return out
+
+
+class _Linear:
+    """What the commands need of a linear model: the runtime of the registry (bikegen.model),
+    its facade's sensitivities where it has them, and its bicycles."""
+
+    def __init__(self, name):
+        import bikegen
+        self.name = name
+        self.runtime = bikegen.model(name, "linear")
+        self.PARAMETERS = self.runtime.names
+        self.units = self.runtime.units
+        self.coordinates = self.runtime.coordinates
+        for attr in ("parameters", "boundaries", "eigenvalues", "state_space", "coefficients",
+                     "stable_width"):
+            setattr(self, attr, getattr(self.runtime, attr))
+
+    @property
+    def sensitivity_table(self):
+        import importlib
+        import bikegen
+        if "sensitivity" not in bikegen.models()[self.name]:
+            raise UserError(f"--model {self.name}: it has no sensitivity analysis")
+        return importlib.import_module(f"bikegen.{self.name}").sensitivity_table
+
+    def default_bike(self):
+        return "benchmark" if self.name == "whipple" else next(iter(self.runtime._nominal))
+
+
 def _linear_model(args):
-    """The linear model of the boundaries, eig, map and sensitivity commands (one place)."""
-    from bikegen import whipple
-    return whipple
+    """The linear model of the boundaries, eig, map and sensitivity commands (one place):
+    ``--model`` (default whipple), with ``--bike`` defaulting to the model's nominal set."""
+    choice = getattr(args, "model", None) or "whipple"
+    known = linear_models()
+    if choice not in known:
+        raise UserError(f"--model {choice}: unknown; one of: {', '.join(sorted(known))}")
+    model = _Linear(known[choice])
+    if getattr(args, "bike", None) is None:
+        args.bike = model.default_bike()
+    if getattr(args, "rider", None) and model.name != "whipple":
+        raise UserError(f"--rider applies to --model whipple (benchmark parameters), not "
+                        f"--model {choice}")
+    args.linear = model
+    return model
 
 
-def _bike(name):
+def _bike(name, args=None):
+    """The design of ``--bike`` (a name or a parameter file) for the model chosen by
+    :func:`_linear_model`, with ``--rider`` merged into its rear frame when given."""
     from . import bicycles
+    model = getattr(args, "linear", None)
+    rider = getattr(args, "rider", None)
     try:
+        if model is not None and model.name != "whipple":
+            if name in model.runtime._nominal:
+                return model.runtime.nominal(name)
+            return model.runtime.load_parameters(name, check=True)
+        if rider:
+            from . import riders
+            return riders.bicycle_with_rider(name, rider)
         return bicycles.load(name, check=True)
     except OSError as exc:
-        raise UserError(f"--bike {name}: {exc.strerror or exc}") from None
+        raise UserError(f"--bike {name}{f' --rider {rider}' if rider else ''}: "
+                        f"{exc.strerror or exc}") from None
     except ValueError as exc:
-        raise UserError(f"--bike {name}: {exc}") from None
+        raise UserError(f"--bike {name}{f' --rider {rider}' if rider else ''}: {exc}") from None
 
 
-def _bike_title(name):
+def _bike_title(name, args=None):
     from . import bicycles
-    return bicycles.title(name)
+    model = getattr(args, "linear", None)
+    rider = getattr(args, "rider", None)
+    if model is not None and model.name != "whipple" and name in model.runtime._nominal:
+        return f"{name} ({model.runtime.spec['title']})"
+    title = bicycles.title(name)
+    return f"{title} with rider {rider}" if rider else title
 
 
 # -- commands ----------------------------------------------------------------------------------
@@ -180,11 +248,11 @@ def cmd_bikes(args):
 def cmd_boundaries(args):
     """Closed-form weave and capsize speeds and the stable intervals (m/s)."""
     model = _linear_model(args)
-    b = model.boundaries(_bike(args.bike))
+    b = model.boundaries(_bike(args.bike, args))
     weave = [v for v in b["weave"] if np.isfinite(v)]
     print("weave speed(s):   " + (", ".join(f"{v:.6f}" for v in weave) or "none") + " m/s")
-    cap = b["capsize"][0]
-    print("capsize speed:    " + (f"{cap:.6f} m/s" if np.isfinite(cap) else "none"))
+    cap = [v for v in np.ravel(b["capsize"]) if np.isfinite(v)]
+    print("capsize speed(s): " + (", ".join(f"{v:.6f}" for v in cap) + " m/s" if cap else "none"))
     if b["stable"]:
         for lo, hi in b["stable"]:
             print(f"stable for        {lo:.6f} < v < {hi:.6f} m/s")
@@ -199,22 +267,23 @@ def cmd_eig(args):
     _check_output(args.csv, "--csv")
     _check_output(args.plot, "--plot")
     plots = _figures(args)
-    p = _bike(args.bike)
+    p = _bike(args.bike, args)
     speeds = parse_range(args.speeds, "--speeds")
     P = model.parameters(p)
     eig, names = modes.follow(lambda v: model.eigenvalues(P, v), speeds)
     vectors = modes.eigenvectors(model.state_space(P, speeds)[0], eig) if args.vectors else None
     if args.csv:
+        N, dofs = eig.shape[1], model.coordinates
         header = ["v"] + [f"{n}_{k}_{part}" for k, n in enumerate(names) for part in ("re", "im")]
-        cols = [speeds] + [f(eig[:, k]) for k in range(4) for f in (np.real, np.imag)]
+        cols = [speeds] + [f(eig[:, k]) for k in range(N) for f in (np.real, np.imag)]
         if vectors is not None:
             header += [f"{n}_{k}_{dof}_{part}" for k, n in enumerate(names)
-                       for dof in ("roll", "steer") for part in ("re", "im")]
-            cols += [f(vectors[:, k, j]) for k in range(4) for j in range(2)
+                       for dof in dofs for part in ("re", "im")]
+            cols += [f(vectors[:, k, j]) for k in range(N) for j in range(len(dofs))
                      for f in (np.real, np.imag)]
         _write(args.csv, "--csv", lambda path: write_csv(path, header, cols))
     if plots is not None:
-        title = f"{_bike_title(args.bike)}: eigenvalues vs speed"
+        title = f"{_bike_title(args.bike, args)}: eigenvalues vs speed"
         b = model.boundaries(P)
         _write(args.plot, "--plot", lambda path: plots.eigenvalues_vs_speed(
             speeds, eig, b, title=title, path=path, names=names))
@@ -225,7 +294,8 @@ def cmd_eig(args):
             if vectors is not None:
                 print(f"{'':9}  " + "  ".join(
                     f"steer/roll {vectors[i, k, 1] / vectors[i, k, 0]:+.3f}".rjust(22)
-                    if abs(vectors[i, k, 0]) > 1e-12 else "roll 0".rjust(22) for k in range(4)))
+                    if abs(vectors[i, k, 0]) > 1e-12 else "roll 0".rjust(22)
+                    for k in range(eig.shape[1])))
 
 
 def _vary(spec, names):
@@ -272,7 +342,7 @@ def cmd_map(args):
     _check_output(args.csv, "--csv")
     _check_output(args.plot, "--plot")
     plots = _figures(args)
-    p = _bike(args.bike)
+    p = _bike(args.bike, args)
     width = stability_map(p, xn, xs, yn, ys, args.vmax, model=model,
                           report=lambda d, t: progress(d, t, "designs"))
     if args.csv:
@@ -287,8 +357,8 @@ def cmd_map(args):
                     fh.write(",".join(number(x) for x in row) + "\n")
         _write(args.csv, "--csv", write)
     if plots is not None:
-        units = model._MODEL.units
-        title = f"{_bike_title(args.bike)}: width of the stable speed range"
+        units = model.units
+        title = f"{_bike_title(args.bike, args)}: width of the stable speed range"
         _write(args.plot, "--plot", lambda path: plots.stability_map(
             xs, ys, width, xn, yn, args.vmax, path=path, mark=(p[xn], p[yn]), title=title,
             units=units))
@@ -332,7 +402,7 @@ def _simulate_whipple(args):
             cols = [np.append(c, x) for c, x in zip(cols, [fall.t, *fall.q, *fall.u])]
         _write(args.csv, "--csv", lambda path: write_csv(path, header, cols))
     if plots is not None:
-        title = f"{_bike_title(args.bike)} at {args.speed:g} m/s"
+        title = f"{_bike_title(args.bike, args)} at {args.speed:g} m/s"
         _write(args.plot, "--plot", lambda path: plots.roll_steer(
             traj.t, roll, steer, title=title, path=path, fall=fall))
 
@@ -436,17 +506,29 @@ def cmd_sensitivity(args):
     model = _linear_model(args)
     if args.top is not None and args.top < 1:
         raise UserError(f"--top must be at least 1, got {args.top}")
-    rows = model.sensitivity_table(_bike(args.bike), by=args.by)
+    rows = model.sensitivity_table(_bike(args.bike, args), by=args.by)
     if args.top is not None:
         rows = rows[:args.top]
-    print(f"boundary-speed sensitivities of {_bike_title(args.bike)}, ranked by |elasticity| "
+    print(f"boundary-speed sensitivities of {_bike_title(args.bike, args)}, ranked by |elasticity| "
           f"({args.by}); elasticity = (p / v) dv/dp")
     print("\n".join(sensitivity.format_table(rows)))
 
 
 # -- parser ------------------------------------------------------------------------------------
-BIKE_HELP = ("bicycle: a name from `bikegen bikes` or a BicycleParameters-style parameter file "
-             "(default: benchmark)")
+BIKE_HELP = ("bicycle: a name from `bikegen bikes` (--model whipple) or of the model's nominal "
+             "sets, or a BicycleParameters-style parameter file with the model's parameters "
+             "(default: benchmark; the model's first nominal set for another --model)")
+MODEL_HELP = ("the linear model: a name from the registry, e.g. whipple or rider-lean "
+              "(default: whipple)")
+RIDER_HELP = ("a rider merged into the rear frame (--model whipple): a name from "
+              "bikegen.riders.names() or a BicycleParameters rider file (default: none)")
+
+
+def _model_options(s, rider=True):
+    s.add_argument("--model", default="whipple", metavar="NAME", help=MODEL_HELP)
+    s.add_argument("--bike", default=None, help=BIKE_HELP)
+    if rider:
+        s.add_argument("--rider", default=None, metavar="NAME_OR_FILE", help=RIDER_HELP)
 
 
 def build_parser():
@@ -460,11 +542,11 @@ def build_parser():
     s.set_defaults(func=cmd_bikes)
 
     s = sub.add_parser("boundaries", help="weave and capsize speeds and the stable range (m/s)")
-    s.add_argument("--bike", default="benchmark", help=BIKE_HELP)
+    _model_options(s)
     s.set_defaults(func=cmd_boundaries)
 
     s = sub.add_parser("eig", help="eigenvalues (1/s) versus speed, modes followed and named")
-    s.add_argument("--bike", default="benchmark", help=BIKE_HELP)
+    _model_options(s)
     s.add_argument("--speeds", default="0:10:101", metavar="START:STOP:COUNT",
                    help="speeds v (m/s), COUNT values from START to STOP; may be negative or "
                         "descending (default: 0:10:101)")
@@ -478,7 +560,7 @@ def build_parser():
     s.set_defaults(func=cmd_eig)
 
     s = sub.add_parser("sensitivity", help="ranked sensitivities of the weave and capsize speeds")
-    s.add_argument("--bike", default="benchmark", help=BIKE_HELP)
+    _model_options(s)
     s.add_argument("--by", choices=("weave", "capsize", "max"), default="weave",
                    help="rank by the elasticity of this boundary speed, or the larger of the "
                         "two (default: weave)")
@@ -487,7 +569,7 @@ def build_parser():
     s.set_defaults(func=cmd_sensitivity)
 
     s = sub.add_parser("map", help="stability map over two parameters")
-    s.add_argument("--bike", default="benchmark", help=BIKE_HELP + "; the base design")
+    _model_options(s)
     s.add_argument("--vary", action="append", default=[], metavar="NAME=START:STOP:COUNT",
                    help="a parameter to vary (give two, in the parameter's unit, e.g. "
                         "c=-0.05:0.2:200 in m; no default)")

@@ -126,16 +126,18 @@ def follow(eigenvalues, speeds):
 
 
 def eigenvectors(A, eig):
-    """Roll and steer components (m, 4, 2) of the eigenvectors of state matrices A (m, 4, 4)
-    for the eigenvalues ``eig`` (m, 4) (e.g. tracked ones), each scaled so that its larger
-    component is 1 (mode shapes; the rate components are the eigenvalue times these)."""
+    """Coordinate components (m, N, n) of the eigenvectors of state matrices A (m, 2n, 2n),
+    states [coordinates, rates] (the Whipple: roll and steer, n = 2), for the eigenvalues
+    ``eig`` (m, N) (e.g. tracked ones), each scaled so that its largest component is 1 (mode
+    shapes; the rate components are the eigenvalue times these)."""
     A = np.asarray(A)
+    n = A.shape[-1] // 2
     w, V = np.linalg.eig(A)
-    out = np.empty(eig.shape + (2,), dtype=complex)
+    out = np.empty(eig.shape + (n,), dtype=complex)
     for i in range(eig.shape[0]):
-        for k in range(4):
+        for k in range(eig.shape[1]):
             j = int(np.argmin(np.abs(w[i] - eig[i, k])))
-            x = V[i, :2, j]
+            x = V[i, :n, j]
             big = x[np.argmax(np.abs(x))]
             out[i, k] = x / big if big != 0 else x
     return out

@@ -81,8 +81,13 @@ def eigenvalues_vs_speed(speeds, eig, boundaries=None, title=None, path=None, na
     pad = 0.05 * max(hi - lo, 1.0)
     lo, hi = lo - pad, hi + pad
     done = set()
-    for k in range(4):
-        colour = colours.get(names[k], "tab:gray")
+    others = iter(("tab:purple", "tab:orange", "tab:brown", "tab:olive", "tab:cyan", "tab:pink",
+                   "tab:gray", "k"))
+    for name in names:                     # modes without a benchmark name: a colour each
+        if name not in colours:
+            colours[name] = next(others, "tab:gray")
+    for k in range(tracked.shape[1]):
+        colour = colours[names[k]]
         lab = names[k] if names[k] not in done else None
         done.add(names[k])
         re = tracked[:, k].real

@@ -555,3 +555,57 @@ def test_readme_python_blocks_run_on_their_own(tmp_path):
         assert r.returncode == 0, r.stderr[-2000:]
         printed.append(r.stdout)
     assert any("falls at t = 1.66 s" in out for out in printed)
+
+
+def test_model_option_runs_the_leaning_rider(tmp_path, capsys):
+    """--model rider-lean (or its registry name) in boundaries, eig and map: the printed
+    boundary speeds are those of bikegen.whipple_rider_lean.boundaries (to the 6 decimals
+    printed), eig's CSV has six eigenvalues per speed equal to the API's, and map's widths equal
+    stable_width; --rider with another model, an unknown model and sensitivity without that
+    analysis are one-line errors, exit 2."""
+    import csv
+    from bikegen import whipple_rider_lean as wrl
+    p = wrl.browser_jason_parameters()
+    b = wrl.boundaries(p)
+    for name in ("rider-lean", "whipple_rider_lean"):
+        assert cli.main(["boundaries", "--model", name]) == 0
+        out = capsys.readouterr().out
+        assert f"{b['weave'][0]:.6f}" in out and f"{b['capsize'][0]:.6f}" in out
+    path = tmp_path / "eig.csv"
+    assert cli.main(["eig", "--model", "rider-lean", "--speeds", "1:9:5", "--csv",
+                     str(path)]) == 0
+    rows = list(csv.reader(line for line in path.read_text().splitlines()
+                           if not line.startswith("#")))
+    assert len(rows[0]) == 1 + 2 * 6 and len(rows) == 6
+    for row in rows[1:]:
+        v = float(row[0])
+        got = np.array([complex(float(row[1 + 2 * k]), float(row[2 + 2 * k])) for k in range(6)])
+        want = wrl.eigenvalues(p, v)
+        assert all(np.abs(got - w).min() < 1e-9 * np.abs(want).max() for w in want)
+    mp = tmp_path / "map.csv"
+    assert cli.main(["map", "--model", "rider-lean", "--vary", "k9=0:300:4", "--vary",
+                     "c9=0:60:3", "--csv", str(mp)]) == 0
+    widths = np.array([[float(x) for x in line.split(",")]
+                       for line in mp.read_text().splitlines() if not line.startswith("#")])
+    K9, C9 = np.meshgrid(np.linspace(0, 300, 4), np.linspace(0, 60, 3))
+    want = wrl.stable_width(wrl.coefficients(dict(p, k9=K9.ravel(), c9=C9.ravel())), 10.0)
+    np.testing.assert_allclose(widths.ravel(), want, rtol=0, atol=1e-9)
+    capsys.readouterr()
+    for argv in (["boundaries", "--model", "rider-lean", "--rider", "jason-browser"],
+                 ["eig", "--model", "nonsense"],
+                 ["sensitivity", "--model", "rider-lean"]):
+        assert cli.main(argv) == 2, argv
+        err = capsys.readouterr().err
+        assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+
+
+def test_rider_option_merges_the_rider(capsys):
+    """--rider NAME: the boundaries printed are those of whipple.with_rider of the bicycle and
+    the rider file (bikegen.riders)."""
+    from bikegen import bicycles, riders, whipple
+    b = whipple.boundaries(whipple.with_rider(bicycles.load("browser"),
+                                              riders.load("jason-browser")))
+    assert cli.main(["boundaries", "--bike", "browser", "--rider", "jason-browser"]) == 0
+    out = capsys.readouterr().out
+    assert f"{b['weave'][0]:.6f}" in out and f"{b['capsize'][0]:.6f}" in out
+    assert cli.main(["boundaries", "--bike", "browser", "--rider", "/no/such/rider.txt"]) == 2
