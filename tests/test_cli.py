@@ -457,8 +457,9 @@ def test_eigenvalue_figure_title_and_units(tmp_path):
 def _readme_commands():
     readme = (pathlib.Path(__file__).resolve().parents[1] / "README.md").read_text()
     block = readme.split("## Command line", 1)[1].split("\n## ", 1)[0]
+    # `bikegen explore` serves until it is stopped: tests/test_explore.py runs that command
     return [ln.split("#")[0].split() for ln in block.splitlines()
-            if ln.strip().startswith("bikegen ")]
+            if ln.strip().startswith("bikegen ") and ln.split()[1] != "explore"]
 
 
 @pytest.mark.parametrize("argv", _readme_commands(), ids=lambda a: " ".join(a[1:3]))
