@@ -50,8 +50,11 @@ $(DERIVE_STAMP): $(EXPR_STAMP) $(RENDER_INPUTS)
 	mkdir -p build && touch $@
 
 # CI: re-derive from scratch (no cache) and compare with the committed generated/
+# (from scratch: an empty expression cache, which it fills, so that the suite's stale check
+# renders from these expressions instead of deriving a second time)
 derive-check: $(STAMP)
-	$(PY) -m derive.codegen --check --no-cache
+	rm -rf build/expressions
+	$(PY) -m derive.codegen --check
 
 # the suite on every CPU; the tests that share a derivation run on one worker (xdist groups)
 test-py: lib

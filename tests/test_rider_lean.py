@@ -322,3 +322,29 @@ def test_stable_width_is_the_sum_of_the_stable_intervals():
             want = sum(max(0.0, min(hi, vmax) - lo) for lo, hi in one if lo < vmax)
             assert width[k] == pytest.approx(want, abs=1e-12)
     assert (wrl.stable_width(coef, 15.0) > 0).any()
+
+
+def test_c_roots_of_the_characteristic_polynomial_against_mpmath():
+    """The C eigenvalues are the roots of the degree-6 characteristic polynomial to 1e-12
+    relative (each root against mpmath's polyroots of the same double coefficients at 40
+    digits) where the roots are separated (every other root farther than 1e-3 of the spectral
+    radius), and have a backward error below 1e-13 everywhere (near double roots too); the
+    published set and the de Lorenzo joint, 40 speeds from 0 to 10 m/s."""
+    mpmath = pytest.importorskip("mpmath")
+    mpmath.mp.dps = 40
+    speeds = np.linspace(0.0, 10.0, 40)
+    for _, p in _sets()[:2]:
+        poly = wrl.charpoly(p, speeds)
+        eig = wrl.eigenvalues(p, speeds)
+        for a, roots in zip(poly, eig):
+            exact = np.array([complex(r) for r in mpmath.polyroots(
+                [mpmath.mpf(float(x)) for x in a], maxsteps=200, extraprec=200)])
+            radius = np.abs(exact).max()
+            for r in roots:
+                berr = abs(np.polyval(a, r)) / np.polyval(np.abs(a), abs(r))
+                assert berr < 1e-13
+                d = np.abs(exact - r)
+                k = int(np.argmin(d))
+                others = np.delete(exact, k)
+                if np.abs(others - exact[k]).min() > 1e-3 * radius:
+                    assert d[k] <= 1e-12 * max(abs(exact[k]), 1e-3 * radius), (r, exact[k])
