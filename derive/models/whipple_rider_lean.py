@@ -51,13 +51,13 @@ C0 holds the lean damper c9 (the only speed-independent damping) and K0 the grav
 spring terms (not separable by a common factor g, so the declaration names no ``gravity``).
 """
 
-import dataclasses
 import functools
 
 import sympy as sp
 import sympy.physics.mechanics as me
 
 from .. import modelspec as ms
+from .whipple import WhippleModel
 
 #: Parameter names (BicycleParameters' ``MooreRiderLean2012`` parameterization), in the order
 #: every kernel takes them.
@@ -236,32 +236,14 @@ def linearized():
     return linearize.cached(__name__)
 
 
-@dataclasses.dataclass
-class RiderLeanModel:
-    """The nonlinear model as SymPy objects (see the module docstring)."""
-
-    q: tuple
-    u: tuple
-    torques: tuple           # (T4, T6, T7, T9)
-    mass_matrix: sp.Matrix   # 9 x 9
-    forcing: sp.Matrix       # 9 x 1
-    constraint_matrix: sp.Matrix  # 5 x 9
-    holonomic: sp.Expr
-    frames: dict
-    points: dict
-    bodies: tuple
-
-    def kinetic_energy(self):
-        N = self.frames["N"]
-        return sum(b.kinetic_energy(N) for b in self.bodies)
+class RiderLeanModel(WhippleModel):
+    """The nonlinear model as SymPy objects (see the module docstring): the Whipple model's
+    fields (q1..q9, u1..u9, torques T4 T6 T7 T9, 9 x 9 mass matrix, 5 x 9 constraints) and
+    energies, with the lean spring's k9 q9^2 / 2 added to the potential energy."""
 
     def potential_energy(self):
         """Gravity (z down: -sum m g z) and the lean spring, k9 q9^2 / 2."""
-        N = self.frames["N"]
-        O = self.points["dn"]
-        g = BY_NAME["g"]
-        gravity = -sum(b.mass * g * b.masscenter.pos_from(O).dot(N.z) for b in self.bodies)
-        return gravity + BY_NAME["k9"] * self.q[8] ** 2 / 2
+        return super().potential_energy() + BY_NAME["k9"] * self.q[8] ** 2 / 2
 
 
 @functools.lru_cache(maxsize=1)
