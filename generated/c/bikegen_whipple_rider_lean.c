@@ -25814,8 +25814,9 @@ int bg_whipple_rider_lean_eigenvalues_grid(int64_t ndesigns, const double *coef,
                                 int64_t first, int64_t count, double *out)
 {
     int64_t i;
-    double a[DEGREE + 1], re[DEGREE], im[DEGREE];
-    int have = 0;
+    double a[DEGREE + 1], re[DEGREE], im[DEGREE], re1[DEGREE], im1[DEGREE], sr[DEGREE],
+        si[DEGREE];
+    int have = 0, j;
     int rc = bg_check_grid(ndesigns, coef, NCOEF, 0, nv, v, first, count);
     if (rc != BG_OK || count == 0) return rc;
     if (out == NULL) return BG_ERR_NULL;
@@ -25825,10 +25826,28 @@ int bg_whipple_rider_lean_eigenvalues_grid(int64_t ndesigns, const double *coef,
         for (i = 0; i < count; ++i) {
             if (k % BG_WHIPPLE_RIDER_LEAN_WARM_RUN == 0) have = 0;   /* fixed cold restarts */
             bg_polynomial(c, v[k], a);
-            rc = have ? bg_poly_roots_warm(DEGREE, a, re, im, re, im, NULL)
+            if (have >= 2) {
+                /* start on the line through the roots at the last two speeds (re, im at
+                   v[k - 1]; re1, im1 at v[k - 2]) when their real and complex roots sit at the
+                   same places (pairs then stay conjugate), else at the last roots */
+                double h = v[k - 1] - v[k - 2], t = h != 0.0 ? (v[k] - v[k - 1]) / h : 0.0;
+                int same = 1;
+                for (j = 0; j < DEGREE; ++j) same &= (im[j] == 0.0) == (im1[j] == 0.0);
+                if (!same) t = 0.0;
+                for (j = 0; j < DEGREE; ++j) {
+                    sr[j] = re[j] + (re[j] - re1[j]) * t;
+                    si[j] = im[j] + (im[j] - im1[j]) * t;
+                }
+            }
+            for (j = 0; j < DEGREE; ++j) {
+                re1[j] = re[j];
+                im1[j] = im[j];
+            }
+            rc = have >= 2 ? bg_poly_roots_warm(DEGREE, a, sr, si, re, im, NULL)
+               : have ? bg_poly_roots_warm(DEGREE, a, re1, im1, re, im, NULL)
                       : bg_poly_roots(DEGREE, a, re, im);
             if (rc != 0) return BG_ERR_DOMAIN;
-            have = 1;
+            ++have;
             bg_write_roots(re, im, out + 2 * DEGREE * i);
             if (++k == nv) {
                 k = 0;
