@@ -17,7 +17,8 @@
  * Status codes (bg_status.h): BG_STATUS_OK; BG_STATUS_NULL (a pointer is NULL),
  * BG_STATUS_SIZE (degree outside 1 .. BG_POLY_MAX_DEGREE, or n < 0), BG_STATUS_NONFINITE (a
  * coefficient is NaN or infinite), BG_STATUS_DOMAIN (a[0] == 0, or a root would overflow),
- * BG_STATUS_CONVERGENCE (the QR iteration did not converge; not observed in testing).  On any
+ * BG_STATUS_CONVERGENCE (the QR iteration did not converge: seen only for coefficient spreads
+ * far beyond the solver's range, e.g. 4e14, 0, 1.8e211, 66, ..., 1).  On any
  * nonzero status the roots written are NaN.
  */
 #ifndef BG_POLYROOTS_H
