@@ -71,15 +71,17 @@ def _matrix_exprs(lin, n):
     return [lin[name][i, j] for name in matrix_names(lin) for i in range(n) for j in range(n)]
 
 
-def translator(module, p):
-    """SymPy -> SX of a model's parameter symbols (SX entries of ``p``) and of its derived
-    quantities (``module.DERIVED``: symbol -> expression in the parameters)."""
+def translator(module, p, symbols=(), targets=()):
+    """SymPy -> SX of a model's parameter symbols (SX entries of ``p``), of its derived
+    quantities (``module.DERIVED``: symbol -> expression in the parameters) and of further
+    ``symbols`` (-> ``targets``: coordinates, speeds, torques); used by every analysis."""
     syms = list(module.SYMBOLS)
-    base = sx.SXTranslator(syms, [p[k] for k in range(len(syms))])
+    ps = [p[k] for k in range(len(syms))]
+    base = sx.SXTranslator(syms, ps)
     derived = getattr(module, "DERIVED", {})
     extra = sorted(derived, key=lambda sym: sym.name)
-    return sx.SXTranslator(syms + extra,
-                           [p[k] for k in range(len(syms))] + [base(derived[d]) for d in extra])
+    return sx.SXTranslator(list(symbols) + syms + extra,
+                           list(targets) + ps + [base(derived[d]) for d in extra])
 
 
 def functions(module, lin, table=None):

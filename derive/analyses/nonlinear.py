@@ -25,9 +25,9 @@ constraints; the spec carries them to the runtime.
 import casadi as ca
 import sympy as sp
 
-from .. import sx
 from ..printer import program
 from ..progress import step
+from . import linear
 from . import (Output, error_table, kernel_layout, kernels_context, optimal, parameter_lines,
                source_of)
 
@@ -89,14 +89,10 @@ def functions(module, kane=None):
     args = {"q": nq, "u": nu, "p": len(module.SYMBOLS), "T": nT}
     sym = {name: ca.SX.sym(name, n) for name, n in args.items()}
     q, u, p, T = sym["q"], sym["u"], sym["p"], sym["T"]
-    sources_ = list(qs) + list(us) + list(module.SYMBOLS) + list(kane.torques)
-    targets = ([q[k] for k in range(nq)] + [u[k] for k in range(nu)]
-               + [p[k] for k in range(args["p"])] + [T[k] for k in range(nT)])
-    # derived quantities of the parameters (e.g. an upright pitch in closed form)
-    base = sx.SXTranslator(list(module.SYMBOLS), [p[k] for k in range(args["p"])])
-    derived = getattr(module, "DERIVED", {})
-    extra = sorted(derived, key=lambda d: d.name)
-    tr = sx.SXTranslator(sources_ + extra, targets + [base(derived[d]) for d in extra])
+    # the parameters, their derived quantities (e.g. an upright pitch in closed form), q, u, T
+    tr = linear.translator(module, p, list(qs) + list(us) + list(kane.torques),
+                           [q[k] for k in range(nq)] + [u[k] for k in range(nu)]
+                           + [T[k] for k in range(nT)])
 
     def rows(mat):
         mat = mat.xreplace(plain)
