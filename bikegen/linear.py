@@ -6,9 +6,9 @@ characteristic polynomial, eigenvalues, stability and its closed-form boundaries
 Everything model-specific comes from the model's spec (``bikegen.spec``: parameter names and
 rules, coordinates, the coefficient layout, C entry points and error codes) and its generated
 numpy kernels. Equation references are to Meijaard et al. (2007) for the model
-M q'' + (C0 + v C1) q' + (g K0 + v^2 K2) q = f (C0 = 0 for the Whipple) and to Pozza (2009), ch. 3 and App. B, for the
-polynomial and the Lienard-Chipart conditions. For two degrees of freedom the per-design
-coefficients are a0 b1 c0 c2 d1 d3 e0 e2 r0 r2 r4 (the spec's ``coefficients``):
+M q'' + (C0 + v C1) q' + (g K0 + v^2 K2) q = f (C0 = 0 for the Whipple) and to Pozza (2009),
+ch. 3 and App. B, for the polynomial and the Lienard-Chipart conditions. For two degrees of
+freedom the per-design coefficients are a0 b1 c0 c2 d1 d3 e0 e2 r0 r2 r4 (the spec's ``coefficients``):
 
     det(M s^2 + v C1 s + g K0 + v^2 K2) = a0 s^4 + b1 v s^3 + (c0 + c2 v^2) s^2
                                           + (d1 v + d3 v^3) s + (e0 + e2 v^2),
