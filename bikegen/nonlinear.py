@@ -184,6 +184,9 @@ class NonlinearModel(_spec.ModelParameters):
         self._ind, self._dep = list(part["independent"]), list(part["dependent"])
         coords = part["coordinates"]
         self.roll, self.steer, self.pitch_index = coords["roll"], coords["steer"], coords["pitch"]
+        #: the names ``simulate(..., method=...)`` accepts, in the spec's order, and what each is
+        self.methods = tuple(sorted(part["methods"], key=part["methods"].get))
+        self.method_docs = dict(part["method_docs"])
         # codes the spec marks as input errors raise ValueError, the others KernelError
         self.kernels = _clib.Kernels.from_spec(part, failure=KernelError,
                                                probe="state_derivatives")
@@ -529,8 +532,10 @@ class NonlinearModel(_spec.ModelParameters):
 
         State (q1..q8, u4, u6, u7); the pitch is re-solved from roll and steer at every evaluation
         (so h(q) = 0 to machine precision; q0[4] is only the Newton start) and the dependent speeds
-        come from A(q) u = 0. ``method``: 'rk45' (Dormand-Prince 5(4), adaptive: rtol, atol,
-        max_step, first_step) or 'rk4' (classical, fixed step ``dt`` s, required). ``torques``:
+        come from A(q) u = 0. ``method`` (:attr:`methods`): 'rk45' (Dormand-Prince 5(4)) or
+        'dop853' (Dormand-Prince 8(5,3)), adaptive (rtol, atol, max_step, first_step) with dense
+        output at the times t (the steps are not cut there), or 'rk4' (classical, fixed step
+        ``dt`` s, required). ``torques``:
         None, constant (3,) = (T4, T6, T7) N m, or a callable (t, q, u) -> (3,). Constant torques
         integrate entirely in C (C backend); a callable, or the numpy backend, runs the same
         integrator in Python around the kernels' right-hand side.
@@ -631,13 +636,12 @@ class NonlinearModel(_spec.ModelParameters):
             traj = Trajectory(t[:rows].copy(), q[:rows], u[:rows], info)
             error.trajectory = traj
             return traj, error
-        rhs = self._rhs(pt, backend, forcing)
+        rhs, consistent = self._rhs(pt, backend, forcing)
         q, u = np.empty((nt, nq)), np.empty((nt, nq))
         progress = {"rows": 0, "accepted": 0, "rejected": 0, "evaluations": 0}
         try:
-            _integrate.integrate(rhs, np.concatenate([q0, u_ind0]), t, *options, q, u, progress,
-                                 rk4=self.part["methods"]["rk4"], pitch=self.pitch_index,
-                                 error=KernelError)
+            _integrate.integrate(rhs, consistent, np.concatenate([q0, u_ind0]), t, *options, q,
+                                 u, progress, methods=self.part["methods"], error=KernelError)
         except KernelError as exc:
             rows = progress.pop("rows")
             exc.trajectory = Trajectory(t[:rows].copy(), q[:rows], u[:rows], progress)
@@ -784,9 +788,15 @@ class NonlinearModel(_spec.ModelParameters):
             fall["t"][i], fall["cause"][i] = found.t, found.cause
 
     def _rhs(self, pt, backend, torques):
-        """f(t, y) -> (y', q, u) for the integrator (module docstring)."""
+        """(f, consistent) for the integrator: f(t, y) -> y' and consistent(t, y) -> (q, u), the
+        configuration with the pitch re-solved and all speeds (module docstring)."""
         nq, nT = self.nq, self.nT
         tconst = None if callable(torques) else np.ascontiguousarray(torques.reshape(1, nT))
+
+        def consistent(tc, y):
+            q = self._newton(np.ascontiguousarray(y[None, :nq]), pt, backend)
+            ui = np.ascontiguousarray(y[None, nq:])
+            return q[0], self._dependent(q, ui, pt, backend)[0]
 
         def f(tc, y):
             q = self._newton(np.ascontiguousarray(y[None, :nq]), pt, backend)
@@ -801,8 +811,8 @@ class NonlinearModel(_spec.ModelParameters):
             else:
                 tt = tconst
             u, udot = self._point(q, ui, pt, tt, backend)
-            return np.concatenate([u[0], udot[0, self._ind]]), q[0], u[0]
-        return f
+            return np.concatenate([u[0], udot[0, self._ind]])
+        return f, consistent
 
     def _dependent(self, q, ui, pt, backend):
         """All eight speeds u (n, 8) from the independent ones ui (n, 3) at configurations q."""

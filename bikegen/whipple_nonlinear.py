@@ -45,6 +45,9 @@ ROLL, STEER = _MODEL.roll, _MODEL.steer
 FALL_LIMITS = _nl.FALL_LIMITS
 Fall, FallError = _nl.Fall, _nl.FallError
 DEPENDENT = tuple(_MODEL.part["dependent"])
+#: The integration methods of :func:`simulate` (``method=``), and what each is.
+METHODS = _MODEL.methods
+METHOD_DOCS = _MODEL.method_docs
 
 parameters = _MODEL.parameters
 backend = _MODEL.backend

@@ -41,6 +41,9 @@ COEFFICIENTS = list(_LINEAR.coefficient_names)
 COORDINATES = _LINEAR.coordinates
 INDEPENDENT = tuple(_NONLINEAR.part["independent"])
 DEPENDENT = tuple(_NONLINEAR.part["dependent"])
+#: The integration methods of :func:`simulate` (``method=``), and what each is.
+METHODS = _NONLINEAR.methods
+METHOD_DOCS = _NONLINEAR.method_docs
 
 parameters = _LINEAR.parameters
 backend = _LINEAR.backend

@@ -1,11 +1,13 @@
 /*
- * bg_integrate.c -- Dormand-Prince 5(4) with adaptive step control, and classical RK4 with
- * fixed steps, for autonomous systems y' = f(y) with output at given times (see
- * bg_integrate.h).  Tableau: Dormand & Prince (1980); error norm, step-size control and
- * starting step: Hairer, Norsett & Wanner, "Solving Ordinary Differential Equations I",
- * 2nd ed., Springer 1993, II.4 (p. 167-169) and Table II.5.2.  Moved unchanged from the
- * template of the nonlinear Whipple kernels: the operations and their order are that code's,
- * so trajectories are bit for bit the same.  Part of bikegen's C sources (csrc/), plain C99.
+ * bg_integrate.c -- Dormand-Prince 5(4) and 8(5,3) with adaptive step control and dense
+ * output, and classical RK4 with fixed steps, for autonomous systems y' = f(y) with output at
+ * given times (see bg_integrate.h).  Dormand-Prince 5(4): tableau Dormand & Prince (1980);
+ * error norm, step-size control, starting step and continuous extension: Hairer, Norsett &
+ * Wanner, "Solving Ordinary Differential Equations I", 2nd ed., Springer 1993, II.4
+ * (p. 167-169), Table II.5.2 and II.6 (the dense output of the code DOPRI5).  Dormand-Prince
+ * 8(5,3): bg_dop853.h; error estimator, step control and dense output of Hairer's code DOP853
+ * (ibid. II.10).  bikegen/_integrate.py mirrors these loops statement for statement.  Part of
+ * bikegen's C sources (csrc/), plain C99.
  */
 #include "bg_integrate.h"
 
@@ -14,6 +16,7 @@
 #include <stddef.h>
 
 #include "bg_checks.h"
+#include "bg_dop853.h"
 
 /* Dormand & Prince (1980) 5(4) tableau (Hairer, Norsett & Wanner 1993, Table II.5.2); the
    nodes c_i are not needed (f does not depend on t). */
@@ -30,6 +33,13 @@ static const double bg_dp_a[7][6] = {
 static const double bg_dp_e[7] = {
     71.0 / 57600.0, 0.0, -71.0 / 16695.0, 71.0 / 1920.0, -17253.0 / 339200.0, 22.0 / 525.0,
     -1.0 / 40.0 };
+
+/* The continuous extension of order 4 (Hairer, Norsett & Wanner 1993, II.6; code DOPRI5):
+   weights of the stages 0, 2, 3, 4, 5, 6 in the last coefficient. */
+static const double bg_dp_d[7] = {
+    -12715105075.0 / 11282082432.0, 0.0, 87487479700.0 / 32700410799.0,
+    -10690763975.0 / 1880347072.0, 701980252875.0 / 199316789632.0,
+    -1453857185.0 / 822651844.0, 69997945.0 / 29380423.0 };
 
 /* f at y into k, counting successful evaluations. */
 static int bg_ode_eval(bg_ode_rhs f, void *ctx, const double *y, double *k,
@@ -127,15 +137,53 @@ done:
     return rc;
 }
 
-int bg_dopri54(int n, bg_ode_rhs f, bg_ode_output output, void *ctx, const double *y0,
-               int64_t nt, const double *t, double rtol, double atol, double max_step,
-               double first_step, int64_t max_steps, bg_ode_stats *stats)
+/* Starting step of a method of order `order` (Hairer, Norsett & Wanner 1993, II.4, p. 169),
+   at most tspan; f0 = f(y). */
+static int bg_ode_first_step(int n, bg_ode_rhs f, void *ctx, const double *y, const double *f0,
+                             double tspan, double rtol, double atol, int order, double *h,
+                             int64_t *evaluations)
 {
-    double y[BG_ODE_MAX_N], k[7][BG_ODE_MAX_N], ys[BG_ODE_MAX_N], ynew[BG_ODE_MAX_N];
-    double err[BG_ODE_MAX_N];
+    double d0 = 0.0, d1 = 0.0, d2 = 0.0, h0, h1, f1[BG_ODE_MAX_N], ys[BG_ODE_MAX_N], big;
+    int j, rc;
+    for (j = 0; j < n; ++j) {
+        double sc = atol + rtol * fabs(y[j]);
+        d0 += (y[j] / sc) * (y[j] / sc);
+        d1 += (f0[j] / sc) * (f0[j] / sc);
+    }
+    d0 = sqrt(d0 / n);
+    d1 = sqrt(d1 / n);
+    h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
+    if (h0 > tspan) h0 = tspan;
+    for (j = 0; j < n; ++j) ys[j] = y[j] + h0 * f0[j];
+    rc = bg_ode_eval(f, ctx, ys, f1, evaluations);
+    if (rc != BG_STATUS_OK) return rc;
+    for (j = 0; j < n; ++j) {
+        double sc = atol + rtol * fabs(y[j]);
+        double x = (f1[j] - f0[j]) / sc;
+        d2 += x * x;
+    }
+    d2 = sqrt(d2 / n) / h0;
+    big = d1 > d2 ? d1 : d2;
+    h1 = (big <= 1e-15) ? (1e-6 > h0 * 1e-3 ? 1e-6 : h0 * 1e-3)
+                        : pow(0.01 / big, 1.0 / (double) order);
+    *h = 100.0 * h0 < h1 ? 100.0 * h0 : h1;
+    return BG_STATUS_OK;
+}
+
+/* The adaptive loop of both pairs (eight: Dormand-Prince 8(5,3), else 5(4)); see the header. */
+static int bg_ode_adaptive(int n, bg_ode_rhs f, bg_ode_output output, void *ctx,
+                           const double *y0, int64_t nt, const double *t, double rtol,
+                           double atol, double max_step, double first_step, int64_t max_steps,
+                           bg_ode_stats *stats, int eight)
+{
+    double y[BG_ODE_MAX_N], k[16][BG_ODE_MAX_N], ys[BG_ODE_MAX_N], ynew[BG_ODE_MAX_N];
+    double dense[7][BG_ODE_MAX_N], yo[BG_ODE_MAX_N];
     int64_t accepted = 0, rejected = 0, evaluations = 0, rows = 0, attempts = 0, i;
-    int rc, j, s, m;
-    double h = 0.0;
+    int rc, j, s, m, last_rejected = 0;
+    const int fsal = eight ? 12 : 6;          /* the stage holding f at the new state */
+    const double expo = eight ? 0.125 : 0.2, facmin = eight ? 0.333 : 0.2;
+    const double facmax = eight ? 6.0 : 10.0;
+    double h = 0.0, tc, tend;
     bg_ode_write_stats(stats, 0, 0, 0, 0);
     rc = bg_ode_check(n, f, output, y0, nt, t, max_step, max_steps);
     if (rc != BG_STATUS_OK) return rc;
@@ -143,109 +191,193 @@ int bg_dopri54(int n, bg_ode_rhs f, bg_ode_output output, void *ctx, const doubl
         return BG_STATUS_ARGUMENT;
     }
     if (!(first_step >= 0.0) || !isfinite(first_step)) return BG_STATUS_ARGUMENT;
-    for (j = 0; j < n; ++j) y[j] = y0[j];
-    rc = output(ctx, 0, y);
+    for (j = 0; j < n; ++j) y[j] = yo[j] = y0[j];
+    rc = output(ctx, 0, yo);
     if (rc != BG_STATUS_OK) goto done;
     rows = 1;
+    if (nt == 1) goto done;
     /* first-same-as-last: k[0] holds f(y) at the current time */
     rc = bg_ode_eval(f, ctx, y, k[0], &evaluations);
     if (rc != BG_STATUS_OK) goto done;
-    if (nt > 1) {
-        double tspan = t[nt - 1] - t[0];
-        if (first_step > 0.0) {
-            h = first_step;
-        } else {
-            /* starting step (Hairer, Norsett & Wanner 1993, II.4, p. 169) */
-            double d0 = 0.0, d1 = 0.0, d2 = 0.0, h0, h1, f1[BG_ODE_MAX_N], big;
-            for (j = 0; j < n; ++j) {
-                double sc = atol + rtol * fabs(y[j]);
-                d0 += (y[j] / sc) * (y[j] / sc);
-                d1 += (k[0][j] / sc) * (k[0][j] / sc);
-            }
-            d0 = sqrt(d0 / n);
-            d1 = sqrt(d1 / n);
-            h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
-            if (h0 > tspan) h0 = tspan;
-            for (j = 0; j < n; ++j) ys[j] = y[j] + h0 * k[0][j];
-            rc = bg_ode_eval(f, ctx, ys, f1, &evaluations);
-            if (rc != BG_STATUS_OK) goto done;
-            for (j = 0; j < n; ++j) {
-                double sc = atol + rtol * fabs(y[j]);
-                double x = (f1[j] - k[0][j]) / sc;
-                d2 += x * x;
-            }
-            d2 = sqrt(d2 / n) / h0;
-            big = d1 > d2 ? d1 : d2;
-            h1 = (big <= 1e-15) ? (1e-6 > h0 * 1e-3 ? 1e-6 : h0 * 1e-3) : pow(0.01 / big, 0.2);
-            h = 100.0 * h0 < h1 ? 100.0 * h0 : h1;
-        }
-        if (h > max_step) h = max_step;
+    tc = t[0];
+    tend = t[nt - 1];
+    if (first_step > 0.0) {
+        h = first_step;
+    } else {
+        rc = bg_ode_first_step(n, f, ctx, y, k[0], tend - tc, rtol, atol, eight ? 8 : 5, &h,
+                               &evaluations);
+        if (rc != BG_STATUS_OK) goto done;
     }
-    {
-        double tc = t[0];
-        int last_rejected = 0;
-        for (i = 1; i < nt; ++i) {
-            while (tc < t[i]) {
-                double hs = h, fac, en, tn;
-                int hits = 0;
-                if (++attempts > max_steps) { rc = BG_STATUS_MAX_STEPS; goto done; }
-                if (tc + 1.0001 * hs >= t[i]) {   /* stretch by up to 0.01 % to land on t[i] */
-                    hs = t[i] - tc;
-                    hits = 1;
+    if (h > max_step) h = max_step;
+    i = 1;
+    while (i < nt) {
+        double hs = h, fac, en, tn;
+        int last = 0;
+        if (++attempts > max_steps) { rc = BG_STATUS_MAX_STEPS; goto done; }
+        if (tc + 1.0001 * hs >= tend) {   /* stretch by up to 0.01 % to end on the last time */
+            hs = tend - tc;
+            last = 1;
+        }
+        tn = last ? tend : tc + hs;
+        if (!(hs > 16.0 * DBL_EPSILON * fabs(tc)) || !(hs > 0.0)) {
+            rc = BG_STATUS_STEP_SIZE;
+            goto done;
+        }
+        if (eight) {
+            double e5 = 0.0, e3 = 0.0;
+            for (s = 1; s < 12; ++s) {
+                for (j = 0; j < n; ++j) {
+                    double acc = 0.0;
+                    for (m = 0; m < s; ++m) acc += bg_d8_a[s][m] * k[m][j];
+                    ys[j] = y[j] + hs * acc;
                 }
-                tn = hits ? t[i] : tc + hs;
-                if (!(hs > 16.0 * DBL_EPSILON * fabs(tc)) || !(hs > 0.0)) {
-                    rc = BG_STATUS_STEP_SIZE;
-                    goto done;
+                rc = bg_ode_eval(f, ctx, ys, k[s], &evaluations);
+                if (rc != BG_STATUS_OK) goto done;
+            }
+            for (j = 0; j < n; ++j) {
+                double acc = 0.0, a5 = 0.0, a3 = 0.0, big, sc;
+                for (m = 0; m < 12; ++m) {
+                    acc += bg_d8_a[12][m] * k[m][j];
+                    a5 += bg_d8_e5[m] * k[m][j];
+                    a3 += (bg_d8_a[12][m] - bg_d8_bhh[m]) * k[m][j];
                 }
-                for (s = 1; s < 7; ++s) {
+                ynew[j] = y[j] + hs * acc;
+                big = fabs(y[j]) > fabs(ynew[j]) ? fabs(y[j]) : fabs(ynew[j]);
+                sc = atol + rtol * big;
+                e5 += (a5 / sc) * (a5 / sc);
+                e3 += (a3 / sc) * (a3 / sc);
+            }
+            if (e5 == 0.0 && e3 == 0.0) {
+                en = 0.0;
+            } else {
+                en = fabs(hs) * e5 / sqrt((e5 + 0.01 * e3) * n);
+            }
+        } else {
+            double err[BG_ODE_MAX_N];
+            for (s = 1; s < 7; ++s) {
+                for (j = 0; j < n; ++j) {
+                    double acc = 0.0;
+                    for (m = 0; m < s; ++m) acc += bg_dp_a[s][m] * k[m][j];
+                    ys[j] = y[j] + hs * acc;
+                }
+                rc = bg_ode_eval(f, ctx, ys, k[s], &evaluations);
+                if (rc != BG_STATUS_OK) goto done;
+            }
+            /* the last stage is at the fifth-order solution (a_7j = b_j) */
+            for (j = 0; j < n; ++j) ynew[j] = ys[j];
+            for (j = 0; j < n; ++j) {
+                double acc = 0.0;
+                for (m = 0; m < 7; ++m) acc += bg_dp_e[m] * k[m][j];
+                err[j] = hs * acc;
+            }
+            en = bg_ode_norm(n, err, y, ynew, rtol, atol);
+        }
+        if (!isfinite(en)) {
+            rc = BG_STATUS_DOMAIN;
+            goto done;
+        }
+        fac = en > 0.0 ? 0.9 * pow(en, -expo) : facmax;
+        if (fac > facmax) fac = facmax;
+        if (fac < facmin) fac = facmin;
+        if (en > 1.0) {
+            ++rejected;
+            last_rejected = 1;
+            h = hs * fac;
+            if (h > max_step) h = max_step;
+            continue;
+        }
+        if (eight) {                      /* f at the new state (DP 5(4) has it as stage 6) */
+            rc = bg_ode_eval(f, ctx, ynew, k[12], &evaluations);
+            if (rc != BG_STATUS_OK) goto done;
+        }
+        if (t[i] < tn) {                  /* the step holds output times: its dense output */
+            for (j = 0; j < n; ++j) {
+                double dy = ynew[j] - y[j];
+                dense[0][j] = dy;
+                dense[1][j] = hs * k[0][j] - dy;
+            }
+            if (eight) {
+                for (s = 13; s < 16; ++s) {
                     for (j = 0; j < n; ++j) {
                         double acc = 0.0;
-                        for (m = 0; m < s; ++m) acc += bg_dp_a[s][m] * k[m][j];
+                        for (m = 0; m < s; ++m) acc += bg_d8_a[s][m] * k[m][j];
                         ys[j] = y[j] + hs * acc;
                     }
                     rc = bg_ode_eval(f, ctx, ys, k[s], &evaluations);
                     if (rc != BG_STATUS_OK) goto done;
                 }
-                /* the last stage is at the fifth-order solution (a_7j = b_j) */
-                for (j = 0; j < n; ++j) ynew[j] = ys[j];
+                for (j = 0; j < n; ++j) {
+                    int r;
+                    dense[2][j] = 2.0 * dense[0][j] - hs * (k[12][j] + k[0][j]);
+                    for (r = 0; r < 4; ++r) {
+                        double acc = 0.0;
+                        for (m = 0; m < 16; ++m) acc += bg_d8_d[r][m] * k[m][j];
+                        dense[3 + r][j] = hs * acc;
+                    }
+                }
+            } else {
                 for (j = 0; j < n; ++j) {
                     double acc = 0.0;
-                    for (m = 0; m < 7; ++m) acc += bg_dp_e[m] * k[m][j];
-                    err[j] = hs * acc;
+                    dense[2][j] = dense[0][j] - hs * k[6][j] - dense[1][j];
+                    for (m = 0; m < 7; ++m) acc += bg_dp_d[m] * k[m][j];
+                    dense[3][j] = hs * acc;
                 }
-                en = bg_ode_norm(n, err, y, ynew, rtol, atol);
-                if (!isfinite(en)) {
-                    rc = BG_STATUS_DOMAIN;
-                    goto done;
-                }
-                fac = en > 0.0 ? 0.9 * pow(en, -0.2) : 10.0;
-                if (fac > 10.0) fac = 10.0;
-                if (fac < 0.2) fac = 0.2;
-                if (en <= 1.0) {
-                    if (last_rejected && fac > 1.0) fac = 1.0;
-                    for (j = 0; j < n; ++j) {
-                        y[j] = ynew[j];
-                        k[0][j] = k[6][j];
-                    }
-                    tc = tn;
-                    ++accepted;
-                    last_rejected = 0;
-                    /* a step cut short to hit an output time does not shrink the next one */
-                    h = (hits && hs < h) ? (hs * fac > h ? hs * fac : h) : hs * fac;
-                } else {
-                    ++rejected;
-                    last_rejected = 1;
-                    h = hs * fac;
-                }
-                if (h > max_step) h = max_step;
             }
-            rc = output(ctx, i, y);
-            if (rc != BG_STATUS_OK) goto done;
-            rows = i + 1;
         }
+        while (i < nt && t[i] <= tn) {
+            if (t[i] == tn) {
+                for (j = 0; j < n; ++j) yo[j] = ynew[j];
+            } else {
+                double x = (t[i] - tc) / hs, x1 = 1.0 - x;
+                for (j = 0; j < n; ++j) {
+                    double v;
+                    if (eight) {
+                        v = dense[5][j] + x * dense[6][j];
+                        v = dense[4][j] + x1 * v;
+                        v = dense[3][j] + x * v;
+                        v = dense[2][j] + x1 * v;
+                        v = dense[1][j] + x * v;
+                        v = dense[0][j] + x1 * v;
+                    } else {
+                        v = dense[2][j] + x1 * dense[3][j];
+                        v = dense[1][j] + x * v;
+                        v = dense[0][j] + x1 * v;
+                    }
+                    yo[j] = y[j] + x * v;
+                }
+            }
+            rc = output(ctx, i, yo);
+            if (rc != BG_STATUS_OK) goto done;
+            rows = ++i;
+        }
+        for (j = 0; j < n; ++j) {
+            y[j] = ynew[j];
+            k[0][j] = k[fsal][j];
+        }
+        tc = tn;
+        ++accepted;
+        if (last_rejected && fac > 1.0) fac = 1.0;
+        last_rejected = 0;
+        h = hs * fac;
+        if (h > max_step) h = max_step;
     }
 done:
     bg_ode_write_stats(stats, accepted, rejected, evaluations, rows);
     return rc;
+}
+
+int bg_dopri54(int n, bg_ode_rhs f, bg_ode_output output, void *ctx, const double *y0,
+               int64_t nt, const double *t, double rtol, double atol, double max_step,
+               double first_step, int64_t max_steps, bg_ode_stats *stats)
+{
+    return bg_ode_adaptive(n, f, output, ctx, y0, nt, t, rtol, atol, max_step, first_step,
+                           max_steps, stats, 0);
+}
+
+int bg_dop853(int n, bg_ode_rhs f, bg_ode_output output, void *ctx, const double *y0,
+              int64_t nt, const double *t, double rtol, double atol, double max_step,
+              double first_step, int64_t max_steps, bg_ode_stats *stats)
+{
+    return bg_ode_adaptive(n, f, output, ctx, y0, nt, t, rtol, atol, max_step, first_step,
+                           max_steps, stats, 1);
 }

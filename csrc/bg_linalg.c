@@ -3,9 +3,7 @@
  * "Matrix Computations", 4th ed., 2013, Sections 3.1 and 3.4), and the null-space solve of
  * Kane's equations with velocity constraints declared in bg_linalg.h (Kane & Levinson 1985,
  * Ch. 6): the functions are inline definitions in bg_linalg.h, this file makes their
- * external definitions.  Moved unchanged from the template of the nonlinear Whipple kernels;
- * the operations and their order are those of that code, so results are bit for bit the
- * same.  Part of bikegen's C sources (csrc/), plain C99.
+ * external definitions.  Part of bikegen's C sources (csrc/), plain C99.
  */
 #include "bg_linalg.h"
 

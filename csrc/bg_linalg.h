@@ -127,64 +127,81 @@ inline void bg_constraint_speeds(int m, int nu, const int *ind, const int *dep, 
 /* The accelerations udot (nu) of M udot = F + (constraint forces) subject to
    A udot + Adu = 0 (Adu = (dA/dt) u, m): udot = T_n a + c, c = [0; -A_dep^-1 Adu] and
    (T_n^T M T_n) a = T_n^T (F - M c), M nu x nu row-major; the factors of A_dep from
-   bg_constraint_factor.  Status of bg_lu_factor on T_n^T M T_n. */
+   bg_constraint_factor.  Status of bg_lu_factor on T_n^T M T_n.
+   T_n = [I; -X] (rows of the independent and dependent speeds, X = A_dep^-1 A_ind) is not
+   formed: X and c come from one solve with ni + 1 right-hand sides, and the products with
+   T_n use its identity block. */
 inline int bg_constraint_accelerations(int m, int nu, const int *ind, const int *dep,
                                 const double *A, const double *lu, const int *piv,
                                 const double *M, const double *F, const double *Adu,
                                 double *udot)
 {
-    double X[BG_LU_MAX * BG_LU_MAX], c[BG_LU_MAX], Tn[BG_LU_MAX * BG_LU_MAX];
-    double MT[BG_LU_MAX * BG_LU_MAX], R[BG_LU_MAX * BG_LU_MAX], r[BG_LU_MAX];
-    double cf[BG_LU_MAX], g[BG_LU_MAX];
-    int pivr[BG_LU_MAX], rc, i, j, k, ni = nu - m;
+    /* Y (m x w, w = ni + 1): columns 0 .. ni-1 hold X, column ni holds c_dep */
+    double Y[BG_LU_MAX * BG_LU_MAX], G[BG_LU_MAX * BG_LU_MAX], R[BG_LU_MAX * BG_LU_MAX];
+    double a[BG_LU_MAX];
+    int pivr[BG_LU_MAX], rc, i, j, k, r, ni = nu - m, w = nu - m + 1;
     if (m < 1 || m >= nu || nu > BG_LU_MAX) return BG_STATUS_SIZE;
-    /* X = A_dep^-1 A_ind (m x ni), c = -A_dep^-1 (dA/dt) u */
-    for (j = 0; j < ni; ++j) {
-        double col[BG_LU_MAX];
-        for (i = 0; i < m; ++i) col[i] = A[i * nu + ind[j]];
-        bg_lu_solve(m, lu, piv, col);
-        for (i = 0; i < m; ++i) X[i * ni + j] = col[i];
-    }
-    for (i = 0; i < m; ++i) c[i] = -Adu[i];
-    bg_lu_solve(m, lu, piv, c);
-    /* T_n (nu x ni) and c (nu) in the order of u */
-    for (i = 0; i < nu * ni; ++i) Tn[i] = 0.0;
-    for (j = 0; j < ni; ++j) {
-        Tn[ind[j] * ni + j] = 1.0;
-        cf[ind[j]] = 0.0;
-    }
     for (i = 0; i < m; ++i) {
-        for (j = 0; j < ni; ++j) Tn[dep[i] * ni + j] = -X[i * ni + j];
-        cf[dep[i]] = c[i];
+        for (j = 0; j < ni; ++j) Y[i * w + j] = A[i * nu + ind[j]];
+        Y[i * w + ni] = -Adu[i];
     }
-    /* MT = M T_n, g = F - M c, R = T_n^T M T_n, r = T_n^T g */
-    for (i = 0; i < nu; ++i) {
-        double s = F[i];
-        for (k = 0; k < nu; ++k) s -= M[i * nu + k] * cf[k];
-        g[i] = s;
-        for (j = 0; j < ni; ++j) {
-            double t = 0.0;
-            for (k = 0; k < nu; ++k) t += M[i * nu + k] * Tn[k * ni + j];
-            MT[i * ni + j] = t;
+    /* A_dep Y = [A_ind, -Adu] with the factors P A_dep = L U */
+    for (i = 0; i < m; ++i) {
+        if (piv[i] != i) {
+            for (j = 0; j < w; ++j) {
+                double t = Y[i * w + j];
+                Y[i * w + j] = Y[piv[i] * w + j];
+                Y[piv[i] * w + j] = t;
+            }
         }
     }
+    for (i = 1; i < m; ++i) {
+        for (k = 0; k < i; ++k) {
+            double l = lu[i * m + k];
+            for (j = 0; j < w; ++j) Y[i * w + j] -= l * Y[k * w + j];
+        }
+    }
+    for (i = m - 1; i >= 0; --i) {
+        double d = lu[i * m + i];
+        for (k = i + 1; k < m; ++k) {
+            double u_ = lu[i * m + k];
+            for (j = 0; j < w; ++j) Y[i * w + j] -= u_ * Y[k * w + j];
+        }
+        for (j = 0; j < w; ++j) Y[i * w + j] /= d;
+    }
+    /* G = M T_n | F - M c (nu x w): G[i][j] = M[i][ind[j]] - sum_r M[i][dep[r]] Y[r][j] for
+       j < ni, G[i][ni] = F[i] - sum_r M[i][dep[r]] c_r */
+    for (i = 0; i < nu; ++i) {
+        for (j = 0; j < ni; ++j) G[i * w + j] = M[i * nu + ind[j]];
+        G[i * w + ni] = F[i];
+        for (r = 0; r < m; ++r) {
+            double mr = M[i * nu + dep[r]];
+            for (j = 0; j < w; ++j) G[i * w + j] -= mr * Y[r * w + j];
+        }
+    }
+    /* [T_n^T M T_n | T_n^T (F - M c)] (ni x w) = G[ind] - X^T G[dep] */
     for (i = 0; i < ni; ++i) {
-        double s = 0.0;
-        for (k = 0; k < nu; ++k) s += Tn[k * ni + i] * g[k];
-        r[i] = s;
-        for (j = 0; j < ni; ++j) {
-            double t = 0.0;
-            for (k = 0; k < nu; ++k) t += Tn[k * ni + i] * MT[k * ni + j];
-            R[i * ni + j] = t;
+        for (j = 0; j < w; ++j) R[i * w + j] = G[ind[i] * w + j];
+        for (r = 0; r < m; ++r) {
+            double x = Y[r * w + i];
+            for (j = 0; j < w; ++j) R[i * w + j] -= x * G[dep[r] * w + j];
         }
     }
-    rc = bg_lu_factor(ni, R, pivr);
-    if (rc != BG_STATUS_OK) return rc;
-    bg_lu_solve(ni, R, pivr, r);
-    for (i = 0; i < nu; ++i) {
-        double s = cf[i];
-        for (j = 0; j < ni; ++j) s += Tn[i * ni + j] * r[j];
-        udot[i] = s;
+    {
+        double Rn[BG_LU_MAX * BG_LU_MAX];
+        for (i = 0; i < ni; ++i) {
+            for (j = 0; j < ni; ++j) Rn[i * ni + j] = R[i * w + j];
+            a[i] = R[i * w + ni];
+        }
+        rc = bg_lu_factor(ni, Rn, pivr);
+        if (rc != BG_STATUS_OK) return rc;
+        bg_lu_solve(ni, Rn, pivr, a);
+    }
+    for (j = 0; j < ni; ++j) udot[ind[j]] = a[j];
+    for (r = 0; r < m; ++r) {
+        double s = Y[r * w + ni];
+        for (j = 0; j < ni; ++j) s -= Y[r * w + j] * a[j];
+        udot[dep[r]] = s;
     }
     return BG_STATUS_OK;
 }

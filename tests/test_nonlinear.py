@@ -317,7 +317,7 @@ def test_c_rk4_matches_the_numpy_reference():
     n = wnl.simulate(BENCH, q0, u0, t, method="rk4", dt=0.01, backend="numpy")
     np.testing.assert_allclose(c.q, n.q, rtol=0, atol=1e-11 * np.abs(c.q).max())
     np.testing.assert_allclose(c.u, n.u, rtol=0, atol=1e-11 * np.abs(c.u).max())
-    assert c.stats == n.stats == {"accepted": 100, "rejected": 0, "evaluations": 411}
+    assert c.stats == n.stats == {"accepted": 100, "rejected": 0, "evaluations": 400}
     ref = wnl.simulate(BENCH, q0, u0, t, rtol=1e-12, atol=1e-12)
     err1 = np.abs(c.q - ref.q)[:, [3, 6]].max()
     half = wnl.simulate(BENCH, q0, u0, t, method="rk4", dt=0.005)

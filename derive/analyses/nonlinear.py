@@ -46,8 +46,17 @@ ERRORS = (
 )
 INPUT_CODES = (1, 2, 3, 8)
 
-#: Integration methods of the C simulate entry point.
-METHODS = {"rk45": 0, "rk4": 1}
+#: Integration methods of the simulate entry points: name -> (code, what it is); csrc/bg_integrate.h
+#: has the methods, bikegen/_integrate.py their Python mirror.
+METHODS = {
+    "rk45": (0, "Dormand-Prince 5(4), adaptive, dense output of order 4"),
+    "rk4": (1, "classical Runge-Kutta, fixed step <= max_step"),
+    "dop853": (2, "Dormand-Prince 8(5,3), adaptive, dense output of order 7"),
+}
+
+#: The kernels of the integrators' right-hand side, compiled in an AVX2 and a baseline version
+#: (csrc/bg_target.h): 1.3 instead of 1.5 us per evaluation of the Whipple bicycle's.
+HOT_KERNELS = ("constraint", "eom", "holonomic")
 
 ENTRY_POINTS = {
     "constraint": ["i64", "ptr", "i64", "ptr", "ptr"],
@@ -150,6 +159,8 @@ def derive(module):
         n_constraints=decl["n_constraints"], coordinates=dict(decl["coordinates"]),
         pitch_start_name=str(decl["pitch_start"]),
         sizes=sizes, parameter_lines=parameter_lines(model),
+        methods=[(name, code, text) for name, (code, text) in METHODS.items()],
+        hot_kernels=list(HOT_KERNELS),
     )
     with step(f"print kernels: {base}"):
         c_progs = [program(f, "c", _DOCS[f.name()]) for f in fns]
@@ -161,7 +172,8 @@ def derive(module):
         "independent": list(decl["independent"]), "dependent": list(decl["dependent"]),
         "n_constraints": decl["n_constraints"],
         "coordinates": dict(decl["coordinates"]), "pitch_start": str(decl["pitch_start"]),
-        "methods": METHODS,
+        "methods": {name: code for name, (code, _) in METHODS.items()},
+        "method_docs": {name: text for name, (_, text) in METHODS.items()},
         "kernels": kernel_layout(fns + [start_fn]),
         "entry_points": ENTRY_POINTS,
         "errors": error_table(ERRORS, INPUT_CODES),

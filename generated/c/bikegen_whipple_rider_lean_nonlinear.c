@@ -10,6 +10,7 @@
 #include "bg_integrate.h"
 #include "bg_linalg.h"
 #include "bg_roots.h"
+#include "bg_target.h"
 
 BG_STATUS_SAME(BG_WHIPPLE_RIDER_LEAN_NONLINEAR_OK, BG_STATUS_OK);
 BG_STATUS_SAME(BG_WHIPPLE_RIDER_LEAN_NONLINEAR_ERR_NULL, BG_STATUS_NULL);
@@ -23,9 +24,10 @@ BG_STATUS_SAME(BG_WHIPPLE_RIDER_LEAN_NONLINEAR_ERR_MAX_STEPS, BG_STATUS_MAX_STEP
 BG_STATUS_SAME(BG_WHIPPLE_RIDER_LEAN_NONLINEAR_ERR_STEP_SIZE, BG_STATUS_STEP_SIZE);
 
 /* ---- kernels printed from CasADi SX by derive/printer.py ---------------------------------- */
+/* (the right-hand side's kernels in an AVX2 and a baseline version: csrc/bg_target.h) */
 
 /* A(q): velocity-constraint matrix, row-major (Whipple: rear contact A.x, A.y; front contact A.x, A.y, A.z) (246 instructions) */
-static void bg_whipple_rider_lean_nonlinear_constraint_kernel(
+BG_TARGET_CLONES static void bg_whipple_rider_lean_nonlinear_constraint_kernel(
     const double *restrict in0,
     const double *restrict in1,
     double *restrict out0)
@@ -280,7 +282,7 @@ static void bg_whipple_rider_lean_nonlinear_constraint_kernel(
 }
 
 /* M(q) (row-major), F(q, u, T) of M u' = F, and (dA/dt) u (3906 instructions) */
-static void bg_whipple_rider_lean_nonlinear_eom_kernel(
+BG_TARGET_CLONES static void bg_whipple_rider_lean_nonlinear_eom_kernel(
     const double *restrict in0,
     const double *restrict in1,
     const double *restrict in2,
@@ -4199,7 +4201,7 @@ static void bg_whipple_rider_lean_nonlinear_eom_kernel(
 }
 
 /* h(q) (front contact height along A.z, m) and dh/dq5 (m/rad) (62 instructions) */
-static void bg_whipple_rider_lean_nonlinear_holonomic_kernel(
+BG_TARGET_CLONES static void bg_whipple_rider_lean_nonlinear_holonomic_kernel(
     const double *restrict in0,
     const double *restrict in1,
     double *restrict out0)
@@ -5234,7 +5236,7 @@ static const int bg_whipple_rider_lean_nonlinear_dep[BG_WHIPPLE_RIDER_LEAN_NONLI
 
 /* Speeds u (9) and accelerations udot (9) at one point (see the header for the method;
    csrc/bg_linalg.c). */
-static int bg_whipple_rider_lean_nonlinear_point(const double *q, const double *u_ind, const double *p,
+BG_TARGET_CLONES static int bg_whipple_rider_lean_nonlinear_point(const double *q, const double *u_ind, const double *p,
                         const double *torques, double *u, double *udot)
 {
     double A[NC * NQ], lu5[NC * NC], M[NQ * NQ], F[NQ], Adu[NC];
@@ -5247,6 +5249,19 @@ static int bg_whipple_rider_lean_nonlinear_point(const double *q, const double *
     rc = bg_constraint_accelerations(NC, NQ, bg_whipple_rider_lean_nonlinear_ind, bg_whipple_rider_lean_nonlinear_dep, A, lu5, piv5, M, F, Adu, udot);
     if (rc != BG_WHIPPLE_RIDER_LEAN_NONLINEAR_OK) return rc;
     if (!bg_finite(u, NQ) || !bg_finite(udot, NQ)) return BG_WHIPPLE_RIDER_LEAN_NONLINEAR_ERR_DOMAIN;
+    return BG_WHIPPLE_RIDER_LEAN_NONLINEAR_OK;
+}
+
+/* All speeds u (9) from the independent ones at one configuration q. */
+static int bg_whipple_rider_lean_nonlinear_speeds(const double *q, const double *u_ind, const double *p, double *u)
+{
+    double A[NC * NQ], lu5[NC * NC];
+    int piv5[NC], rc;
+    bg_whipple_rider_lean_nonlinear_constraint_kernel(q, p, A);
+    rc = bg_constraint_factor(NC, NQ, bg_whipple_rider_lean_nonlinear_dep, A, lu5, piv5);
+    if (rc != BG_WHIPPLE_RIDER_LEAN_NONLINEAR_OK) return rc;
+    bg_constraint_speeds(NC, NQ, bg_whipple_rider_lean_nonlinear_ind, bg_whipple_rider_lean_nonlinear_dep, A, lu5, piv5, u_ind, u);
+    if (!bg_finite(u, NQ)) return BG_WHIPPLE_RIDER_LEAN_NONLINEAR_ERR_DOMAIN;
     return BG_WHIPPLE_RIDER_LEAN_NONLINEAR_OK;
 }
 
@@ -5402,13 +5417,8 @@ int bg_whipple_rider_lean_nonlinear_dependent_speeds(int64_t n, const double *q,
     if (q == NULL || u_ind == NULL || u == NULL) return BG_WHIPPLE_RIDER_LEAN_NONLINEAR_ERR_NULL;
     if (!bg_finite(q, n * NQ) || !bg_finite(u_ind, n * NI)) return BG_WHIPPLE_RIDER_LEAN_NONLINEAR_ERR_NONFINITE;
     for (i = 0; i < n; ++i) {
-        double A[NC * NQ], lu5[NC * NC];
-        int piv5[NC];
-        bg_whipple_rider_lean_nonlinear_constraint_kernel(q + NQ * i, bg_row(p, np, i, BG_WHIPPLE_RIDER_LEAN_NONLINEAR_N_PARAMETERS), A);
-        rc = bg_constraint_factor(NC, NQ, bg_whipple_rider_lean_nonlinear_dep, A, lu5, piv5);
+        rc = bg_whipple_rider_lean_nonlinear_speeds(q + NQ * i, u_ind + NI * i, bg_row(p, np, i, BG_WHIPPLE_RIDER_LEAN_NONLINEAR_N_PARAMETERS), u + NQ * i);
         if (rc != BG_WHIPPLE_RIDER_LEAN_NONLINEAR_OK) return rc;
-        bg_constraint_speeds(NC, NQ, bg_whipple_rider_lean_nonlinear_ind, bg_whipple_rider_lean_nonlinear_dep, A, lu5, piv5, u_ind + NI * i, u + NQ * i);
-        if (!bg_finite(u + NQ * i, NQ)) return BG_WHIPPLE_RIDER_LEAN_NONLINEAR_ERR_DOMAIN;
     }
     return BG_WHIPPLE_RIDER_LEAN_NONLINEAR_OK;
 }
@@ -5438,19 +5448,17 @@ int bg_whipple_rider_lean_nonlinear_state_derivatives(int64_t n, const double *q
 
 #define BG_WHIPPLE_RIDER_LEAN_NONLINEAR_NY (NQ + NI)
 
-/* One motion: the design, constant torques, where the outputs go, and the output calls'
-   right-hand-side evaluations (counted in stats with the integrator's). */
+/* One motion: the design, constant torques and where the outputs go. */
 typedef struct {
     const double *p, *torques;
     double *q, *u;
-    int64_t evaluations;
 } bg_whipple_rider_lean_nonlinear_motion;
 
-/* y' = f(y) for y = (q, u_ind): the pitch re-solved first (y[PITCH] the Newton start), then
-   q' = u, u_ind' = the independent entries of udot. Writes the consistent q and u when given. */
-static int bg_whipple_rider_lean_nonlinear_f(const bg_whipple_rider_lean_nonlinear_motion *m, const double *y, double *f, double *q_out,
-                    double *u_out)
+/* y' = f(y) for y = (q, u_ind) (a bg_ode_rhs): the pitch re-solved first (y[PITCH] the Newton
+   start), then q' = u, u_ind' = the independent entries of udot. */
+static int bg_whipple_rider_lean_nonlinear_rhs(void *ctx, const double *y, double *f)
 {
+    const bg_whipple_rider_lean_nonlinear_motion *m = (const bg_whipple_rider_lean_nonlinear_motion *) ctx;
     double q[NQ], u[NQ], udot[NQ];
     int j, rc;
     for (j = 0; j < NQ; ++j) q[j] = y[j];
@@ -5460,32 +5468,19 @@ static int bg_whipple_rider_lean_nonlinear_f(const bg_whipple_rider_lean_nonline
     if (rc != BG_WHIPPLE_RIDER_LEAN_NONLINEAR_OK) return rc;
     for (j = 0; j < NQ; ++j) f[j] = u[j];
     for (j = 0; j < NI; ++j) f[NQ + j] = udot[bg_whipple_rider_lean_nonlinear_ind[j]];
-    if (q_out != NULL) {
-        for (j = 0; j < NQ; ++j) q_out[j] = q[j];
-    }
-    if (u_out != NULL) {
-        for (j = 0; j < NQ; ++j) u_out[j] = u[j];
-    }
     return BG_WHIPPLE_RIDER_LEAN_NONLINEAR_OK;
 }
 
-/* The right-hand side for the integrators (a bg_ode_rhs). */
-static int bg_whipple_rider_lean_nonlinear_rhs(void *ctx, const double *y, double *f)
-{
-    return bg_whipple_rider_lean_nonlinear_f((const bg_whipple_rider_lean_nonlinear_motion *) ctx, y, f, NULL, NULL);
-}
-
-/* Output row i (a bg_ode_output): consistent q and u at state y, whose pitch becomes the
-   re-solved one. */
+/* Output row i (a bg_ode_output): the consistent q (pitch re-solved) and u at the state y. */
 static int bg_whipple_rider_lean_nonlinear_output(void *ctx, int64_t i, double *y)
 {
     bg_whipple_rider_lean_nonlinear_motion *m = (bg_whipple_rider_lean_nonlinear_motion *) ctx;
-    double f[BG_WHIPPLE_RIDER_LEAN_NONLINEAR_NY];
-    int rc = bg_whipple_rider_lean_nonlinear_f(m, y, f, m->q + NQ * i, m->u + NQ * i);
+    double *q = m->q + NQ * i;
+    int j, rc;
+    for (j = 0; j < NQ; ++j) q[j] = y[j];
+    rc = bg_whipple_rider_lean_nonlinear_newton_pitch(m->p, q);
     if (rc != BG_WHIPPLE_RIDER_LEAN_NONLINEAR_OK) return rc;
-    ++m->evaluations;
-    y[PITCH] = m->q[NQ * i + PITCH];
-    return BG_WHIPPLE_RIDER_LEAN_NONLINEAR_OK;
+    return bg_whipple_rider_lean_nonlinear_speeds(q, y + NQ, m->p, m->u + NQ * i);
 }
 
 int bg_whipple_rider_lean_nonlinear_simulate(const double *p, const double *q0, const double *u_ind0,
@@ -5501,7 +5496,6 @@ int bg_whipple_rider_lean_nonlinear_simulate(const double *p, const double *q0, 
     m.torques = torques != NULL ? torques : bg_whipple_rider_lean_nonlinear_zero_torques;
     m.q = q;
     m.u = u;
-    m.evaluations = 0;
     if (stats != NULL) {
         for (j = 0; j < 4; ++j) stats[j] = 0;
     }
@@ -5518,6 +5512,9 @@ int bg_whipple_rider_lean_nonlinear_simulate(const double *p, const double *q0, 
     if (method == BG_WHIPPLE_RIDER_LEAN_NONLINEAR_RK45) {
         rc = bg_dopri54(BG_WHIPPLE_RIDER_LEAN_NONLINEAR_NY, bg_whipple_rider_lean_nonlinear_rhs, bg_whipple_rider_lean_nonlinear_output, &m, y, nt, t, rtol, atol, max_step,
                         first_step, max_steps, &st);
+    } else if (method == BG_WHIPPLE_RIDER_LEAN_NONLINEAR_DOP853) {
+        rc = bg_dop853(BG_WHIPPLE_RIDER_LEAN_NONLINEAR_NY, bg_whipple_rider_lean_nonlinear_rhs, bg_whipple_rider_lean_nonlinear_output, &m, y, nt, t, rtol, atol, max_step,
+                       first_step, max_steps, &st);
     } else if (method == BG_WHIPPLE_RIDER_LEAN_NONLINEAR_RK4) {
         rc = bg_rk4(BG_WHIPPLE_RIDER_LEAN_NONLINEAR_NY, bg_whipple_rider_lean_nonlinear_rhs, bg_whipple_rider_lean_nonlinear_output, &m, y, nt, t, max_step, max_steps, &st);
     } else {
@@ -5526,7 +5523,7 @@ int bg_whipple_rider_lean_nonlinear_simulate(const double *p, const double *q0, 
     if (stats != NULL) {
         stats[0] = st.accepted;
         stats[1] = st.rejected;
-        stats[2] = st.evaluations + m.evaluations;
+        stats[2] = st.evaluations;
         stats[3] = st.rows;
     }
     return rc;

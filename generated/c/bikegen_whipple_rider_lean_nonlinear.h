@@ -96,8 +96,11 @@ extern "C" {
 #define BG_WHIPPLE_RIDER_LEAN_NONLINEAR_N_CONSTRAINTS 5
 #define BG_WHIPPLE_RIDER_LEAN_NONLINEAR_N_PARAMETERS 36
 
-#define BG_WHIPPLE_RIDER_LEAN_NONLINEAR_RK45 0   /* Dormand-Prince 5(4), adaptive, error per step <= 1 in the norm below */
-#define BG_WHIPPLE_RIDER_LEAN_NONLINEAR_RK4 1    /* classical Runge-Kutta, fixed step <= max_step */
+/* Integration methods of bg_whipple_rider_lean_nonlinear_simulate */
+#define BG_WHIPPLE_RIDER_LEAN_NONLINEAR_RK45 0   /* Dormand-Prince 5(4), adaptive, dense output of order 4 */
+#define BG_WHIPPLE_RIDER_LEAN_NONLINEAR_RK4 1   /* classical Runge-Kutta, fixed step <= max_step */
+#define BG_WHIPPLE_RIDER_LEAN_NONLINEAR_DOP853 2   /* Dormand-Prince 8(5,3), adaptive, dense output of order 7 */
+
 
 /* A(q): n x 45 (5 x 9 row-major). */
 int bg_whipple_rider_lean_nonlinear_constraint(int64_t n, const double *q, int64_t np, const double *p, double *A);
@@ -130,19 +133,20 @@ int bg_whipple_rider_lean_nonlinear_state_derivatives(int64_t n, const double *q
                              double *udot);
 
 /* Integrate one motion of one design with constant torques (4 doubles, or NULL for zero).
-   State y = (q, u_ind), 13 values; at every right-hand-side evaluation and after every step
-   the pitch q[4] is re-solved by Newton's method (started at the current pitch), so h(q) = 0
+   State y = (q, u_ind), 13 values; at every right-hand-side evaluation and at every output
+   the pitch q[4] is re-solved by Newton's method (started at the integrated pitch), so h(q) = 0
    holds to machine precision, and the dependent speeds come from A(q) u = 0. q0[4] is only the
    Newton start.
    t: nt >= 1 strictly increasing output times, t[0] the initial time; q, u: nt x 9 outputs.
-   BG_WHIPPLE_RIDER_LEAN_NONLINEAR_RK45: steps end exactly on the output times; a step is accepted when
-   sqrt(mean_i (e_i / (atol + rtol max(|y_i|, |y_new_i|)))^2) <= 1 (Hairer, Norsett & Wanner
-   1993, II.4), step factor 0.9 err^(-1/5) within [0.2, 10]; rtol, atol > 0; first_step > 0, or
-   0 for Hairer's starting-step estimate; max_step > 0 (may be INFINITY).
+   BG_WHIPPLE_RIDER_LEAN_NONLINEAR_RK45 and BG_WHIPPLE_RIDER_LEAN_NONLINEAR_DOP853 (csrc/bg_integrate.h): adaptive steps, not cut at the output
+   times, which the dense output reports; a step is accepted when its scaled error
+   (atol + rtol max(|y_i|, |y_new_i|) per entry) is <= 1; rtol, atol > 0; first_step > 0, or 0
+   for Hairer's starting-step estimate; max_step > 0 (may be INFINITY).
    BG_WHIPPLE_RIDER_LEAN_NONLINEAR_RK4: each output interval is cut into ceil(dt / max_step) equal steps (max_step > 0,
    finite); rtol, atol, first_step are ignored.
    max_steps (> 0): limit on step attempts. stats (may be NULL): 4 int64: accepted steps,
-   rejected steps, right-hand-side evaluations, output rows written. */
+   rejected steps, right-hand-side evaluations (the outputs' pitch and speed solves not
+   counted), output rows written. */
 int bg_whipple_rider_lean_nonlinear_simulate(const double *p, const double *q0, const double *u_ind0,
                     const double *torques, int method, int64_t nt, const double *t, double rtol,
                     double atol, double max_step, double first_step, int64_t max_steps,

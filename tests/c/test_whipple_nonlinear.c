@@ -9,7 +9,8 @@
  *   polynomial det(s I - J) vanishes there to 1e-9 relative to the size of its terms;
  * - released at 5 m/s with roll rate 0.5 rad/s, 10 s of bg_wnl_simulate (rk45, rtol = atol =
  *   1e-12) conserve energy (|dE| / E_kin(0) < 1e-9), keep h(q) = 0 and A(q) u = 0 (1e-10) and
- *   decay (self-stable); rk4 (dt = 1e-3) agrees with it to 1e-8 rad;
+ *   decay (self-stable); rk4 (dt = 1e-3) agrees with it to 1e-8 rad, dop853 (rtol = atol =
+ *   1e-12, dense output) to 1e-10 rad with fewer evaluations;
  * - bad arguments get error codes (NULL, sizes, NaN, time grid, tolerances, method, step
  *   limit, a singular mass matrix).
  * Prints "N passed, N failed"; exit status 1 on any failure.
@@ -165,6 +166,16 @@ int main(void)
             if (e > d4) d4 = e;
         }
         check(d4 < 1e-8, "rk4 (dt 1e-3) vs rk45", d4, 0.0);
+        rc = bg_wnl_simulate(p, q0, u0, NULL, BG_WNL_DOP853, NT, t, 1e-12, 1e-12, INFINITY, 0.0,
+                             1000000, q4, u4, stats);
+        check(rc == BG_WNL_OK && stats[3] == NT, "simulate dop853 rc", rc, 0);
+        check(stats[2] < 8000, "dop853: fewer evaluations than rk45 at rtol 1e-12", stats[2], 0);
+        d4 = 0.0;
+        for (i = 0; i < NT; ++i) {
+            double e = fabs(q4[i * 8 + 3] - q[i * 8 + 3]) + fabs(q4[i * 8 + 6] - q[i * 8 + 6]);
+            if (e > d4) d4 = e;
+        }
+        check(d4 < 1e-10, "dop853 vs rk45 (rtol 1e-12)", d4, 0.0);
 
         /* error codes */
         check(bg_wnl_simulate(p, q0, u0, NULL, BG_WNL_RK45, NT, t, 1e-12, 1e-12, INFINITY, 0.0,
