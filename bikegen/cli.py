@@ -365,6 +365,35 @@ def cmd_map(args):
     print(f"stable somewhere below {args.vmax:g} m/s for {np.mean(width > 0):.1%} of the designs")
 
 
+#: simulate's integrator defaults: --tolerance of the adaptive methods, --step (s) of rk4
+TOLERANCE, STEP = 1e-10, 1e-3
+
+
+def _integration(args, methods):
+    """simulate()'s integrator options from --method, --tolerance (rtol = atol, adaptive
+    methods) and --step (s, fixed-step methods)."""
+    if args.method not in methods:
+        raise UserError(f"--method: expected one of {', '.join(methods)}, got {args.method!r}")
+    fixed = args.method == "rk4"
+    given = "--tolerance" if (fixed and args.tolerance is not None) else (
+        "--step" if (not fixed and args.step is not None) else None)
+    if given:
+        raise UserError(f"{given} does not apply to --method {args.method} (rk4 takes --step, "
+                        "the adaptive methods --tolerance)")
+    args.step = STEP if args.step is None else args.step
+    args.tolerance = TOLERANCE if args.tolerance is None else args.tolerance
+    if fixed:
+        if not args.step > 0:
+            raise UserError(f"--step must be positive (s), got {number(args.step)}")
+        if args.step > args.duration:
+            raise UserError(f"--step must be at most --duration ({number(args.duration)} s), "
+                            f"got {number(args.step)}")
+        return {"method": args.method, "dt": args.step}
+    if not 1e-14 <= args.tolerance <= 1e-2:
+        raise UserError(f"--tolerance must be within 1e-14 .. 1e-2, got {number(args.tolerance)}")
+    return {"method": args.method, "rtol": args.tolerance, "atol": args.tolerance}
+
+
 def _simulate_whipple(args):
     """The nonlinear Whipple bicycle released upright: roll, steer, and its fall if it falls."""
     from bikegen import whipple_nonlinear as wn
@@ -386,7 +415,8 @@ def _simulate_whipple(args):
         raise UserError(f"--roll {number(args.roll)}: the front wheel cannot touch the ground "
                         "at this roll angle") from None
     rR = float(p["rR"])
-    traj = wn.simulate(p, q0, [args.roll_rate, -args.speed / rR, 0.0], t)
+    traj = wn.simulate(p, q0, [args.roll_rate, -args.speed / rR, 0.0], t,
+                       **_integration(args, wn.METHODS))
     roll, steer = traj.q[:, wn.ROLL], traj.q[:, wn.STEER]
     fall = traj.fall
     if fall is not None:
@@ -442,7 +472,8 @@ def _simulate_rocking(args):
 #: does not apply to is refused).
 SIMULATE_MODELS = {
     "whipple": (_simulate_whipple, {"bike": "benchmark", "speed": 5.0, "roll": 0.0,
-                                    "roll_rate": 0.5, "duration": 10.0}),
+                                    "roll_rate": 0.5, "duration": 10.0, "method": "rk45",
+                                    "tolerance": None, "step": None}),
     "rocking": (_simulate_rocking, {"amplitude": _FIG8["amplitude"], "duration": _FIG8["t_end"]}),
 }
 #: Options of simulate that every model takes.
@@ -598,6 +629,16 @@ def build_parser():
     s.add_argument("--duration", type=_finite, metavar="S",
                    help=f"simulated time, s (default: {SIMULATE_MODELS['whipple'][1]['duration']:g}"
                         f" for whipple, {rock['duration']:g} for rocking)")
+    from . import spec as _spec      # the integrators' names and descriptions, from the spec
+    methods = _spec.model("whipple")["analyses"]["nonlinear"]["method_docs"]
+    s.add_argument("--method", metavar="NAME",
+                   help="integrator: " + "; ".join(f"{k}: {v}" for k, v in methods.items())
+                        + f" (default: {d['method']}) [whipple]")
+    s.add_argument("--tolerance", type=_finite, metavar="TOL",
+                   help="relative and absolute tolerance of rk45 and dop853 (default: "
+                        f"{TOLERANCE:g}) [whipple]")
+    s.add_argument("--step", type=_finite, metavar="S",
+                   help=f"fixed step of rk4, s (default: {STEP:g}) [whipple]")
     s.add_argument("--amplitude", type=_finite, metavar="M_PER_S",
                    help="amplitude A of the square-wave speed reference, m/s: it swings "
                         f"between +A and -A (default: {rock['amplitude']:g}) [rocking]")

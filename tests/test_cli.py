@@ -84,6 +84,26 @@ def test_simulate_command(capsys, tmp_path):
     assert "final roll" in out and "falls" not in out
 
 
+@pytest.mark.parametrize("argv, kw", [
+    (["--method", "dop853", "--tolerance", "1e-9"], {"method": "dop853", "rtol": 1e-9,
+                                                     "atol": 1e-9}),
+    (["--method", "rk4", "--step", "0.005"], {"method": "rk4", "dt": 0.005}),
+    ([], {"method": "rk45", "rtol": cli.TOLERANCE, "atol": cli.TOLERANCE}),
+])
+def test_simulate_integrator_options(capsys, tmp_path, argv, kw):
+    """--method / --tolerance / --step reach simulate(): the CSV equals the Python API's
+    trajectory with those options to 1e-12 (the CSV's decimals)."""
+    from bikegen import whipple_nonlinear as wn
+    csv = tmp_path / "sim.csv"
+    rc, out, _ = run(capsys, "simulate", "--duration", "1", "--csv", str(csv), *argv)
+    assert rc == 0
+    p = wn.benchmark_parameters()
+    t = np.linspace(0.0, 1.0, 101)
+    tr = wn.simulate(p, wn.configuration(p), [0.5, -5.0 / p["rR"], 0.0], t, **kw)
+    data = np.loadtxt(csv, delimiter=",", skiprows=1)
+    np.testing.assert_allclose(data[:, 1:9], tr.q, rtol=0, atol=1e-12)
+
+
 def test_claims_command(capsys):
     from bikegen import generated
     import pathlib
@@ -185,6 +205,12 @@ def one_line_error(rc, err, *words):
     (["simulate", "--model", "rocking", "--amplitude", "-1"], ["--amplitude must be positive"]),
     (["simulate", "--model", "rocking", "--amplitude", "0"], ["--amplitude must be positive"]),
     (["simulate", "--model", "bicycle"], ["argument --model", "invalid choice"]),
+    (["simulate", "--method", "euler"], ["--method: expected one of", "dop853", "'euler'"]),
+    (["simulate", "--method", "rk4", "--tolerance", "1e-9"], ["--tolerance does not apply"]),
+    (["simulate", "--step", "0.01"], ["--step does not apply to --method rk45"]),
+    (["simulate", "--tolerance", "0"], ["--tolerance must be within"]),
+    (["simulate", "--method", "rk4", "--step", "-1"], ["--step must be positive"]),
+    (["simulate", "--model", "rocking", "--method", "rk4"], ["--method does not apply"]),
     (["claims", "--verdict", "nonsense"], ["argument --verdict", "invalid choice: 'nonsense'"]),
     (["sensitivity", "--top", "0"], ["--top must be at least 1"]),
     (["sensitivity", "--top", "two"], ["argument --top", "'two'"]),
