@@ -653,10 +653,11 @@ class NonlinearModel(_spec.ModelParameters):
         """The first fall of an integration (``traj``, ``error`` from :meth:`_run` at the
         output times ``t``), located by bisection with ``run(times, q, u_ind)``; None when the
         bicycle did not fall. Errors after a fall do not matter (the motion ended there)."""
-        causes = self.fallen(traj.q)
-        fallen = np.flatnonzero(causes != "")
-        if fallen.size:
-            j, cause = int(fallen[0]), str(causes[fallen[0]])
+        roll = np.abs(traj.q[:, self.roll]) > FALL_LIMITS["roll"]      # as fallen(), without
+        steer = np.abs(traj.q[:, self.steer]) > FALL_LIMITS["steer"]   # its string arrays
+        if roll.any() or steer.any():
+            j = int(np.argmax(roll | steer))
+            cause = "roll" if roll[j] else "steer"
         elif isinstance(error, ContactError):
             j, cause = traj.t.size, "contact"
         else:
