@@ -20,8 +20,10 @@ y), so h(q) = 0 holds to machine precision and y only carries the Newton start.
 
 A fall (:data:`FALL_LIMITS`, one definition for the Python API, the command line and the demo):
 |roll| beyond 60 deg, |steer| beyond 90 deg, or the contact geometry having no solution (the
-pitch's Newton method does not converge: the front wheel cannot touch the ground). It is a
-result, not an error: :meth:`NonlinearModel.simulate` ends there and reports it.
+pitch's Newton method does not converge: the front wheel cannot touch the ground), or the
+equations of motion becoming singular on the way (the velocity constraints or the reduced mass
+matrix singular to working precision: the configuration degenerates, as when the steer nears
+90 deg before an output time shows it beyond). It is a result, not an error: :meth:`NonlinearModel.simulate` ends there and reports it.
 """
 
 import math
@@ -75,9 +77,15 @@ class ContactError(KernelError):
     """The pitch's Newton method did not converge: the contact geometry has no solution."""
 
 
+class SingularError(KernelError):
+    """A linear system of the equations of motion (the dependent block of the velocity
+    constraints, or the mass matrix reduced to the independent speeds) is singular to working
+    precision: the bicycle's configuration degenerates (as when the steer nears 90 deg)."""
+
+
 class Fall(typing.NamedTuple):
     """A fall (module docstring): time t (s, located by bisection between the output times to
-    FALL_TIME_TOLERANCE), cause ('roll', 'steer' or 'contact'), and the last state before it,
+    FALL_TIME_TOLERANCE), cause ('roll', 'steer', 'contact' or 'singular'), and the last state before it,
     q (8,) and u (8,) (within the tolerance of t; NaN speeds for a fall at the start whose
     contact has no solution)."""
 
@@ -90,7 +98,9 @@ class Fall(typing.NamedTuple):
         """'falls at t = 1.73 s (|roll| beyond 60 deg)': the wording of the CLI and the demo."""
         why = {"roll": f"|roll| beyond {math.degrees(FALL_LIMITS['roll']):g} deg",
                "steer": f"|steer| beyond {math.degrees(FALL_LIMITS['steer']):g} deg",
-               "contact": "the front wheel can no longer touch the ground"}[self.cause]
+               "contact": "the front wheel can no longer touch the ground",
+               "singular": "the equations of motion become singular: the configuration "
+                           "degenerates"}[self.cause]
         return f"falls at t = {self.t:.2f} s ({why})"
 
 
@@ -192,6 +202,7 @@ class NonlinearModel(_spec.ModelParameters):
                                                probe="state_derivatives")
         self._nonfinite = self.kernels.code("NONFINITE")
         self._contact = self.kernels.code("CONVERGENCE")     # the pitch's Newton method
+        self._singular = self.kernels.code("SINGULAR")
         self.backend = self.kernels.backend
         self._c = self.kernels.function
         self._check = self.kernels.check
@@ -303,7 +314,7 @@ class NonlinearModel(_spec.ModelParameters):
         with np.errstate(all="ignore"):
             cond = np.linalg.cond(a)
         if not (cond * n * _EPS < 1).all():
-            raise KernelError(f"state_derivatives: {what} is singular to working precision")
+            raise SingularError(f"state_derivatives: {what} is singular to working precision")
         return np.linalg.solve(a, b)
 
     def _speeds_numpy(self, q, u_ind, pt):
@@ -633,6 +644,8 @@ class NonlinearModel(_spec.ModelParameters):
                 error = exc
                 if rc == self._contact:
                     error = ContactError(str(exc))
+                elif rc == self._singular:
+                    error = SingularError(str(exc))
             traj = Trajectory(t[:rows].copy(), q[:rows], u[:rows], info)
             error.trajectory = traj
             return traj, error
@@ -660,6 +673,10 @@ class NonlinearModel(_spec.ModelParameters):
             cause = "roll" if roll[j] else "steer"
         elif isinstance(error, ContactError):
             j, cause = traj.t.size, "contact"
+        elif isinstance(error, SingularError) and 0 < traj.t.size < t.size:
+            # the equations degenerate between two output times (e.g. at steer near 90 deg,
+            # before a step reaches it): a fall, located by the bisection below
+            j, cause = traj.t.size, "singular"
         else:
             return None
         stats = traj.stats
@@ -679,8 +696,10 @@ class NonlinearModel(_spec.ModelParameters):
                 stats[k] += sub.stats[k]
             if isinstance(err, ContactError):
                 tb, cause = tm, "contact"
-            elif err is not None:         # the equations degenerate on the way down (e.g. a
-                tb = tm                   # singular system at steer 90 deg): fallen by tm
+            elif isinstance(err, SingularError):      # degenerate on the way down: fallen by tm
+                tb = tm
+            elif err is not None:         # another failure (step size, non-finite): no fall
+                return None
             elif self.fallen(sub.q[1]) != "":
                 tb, cause = tm, str(self.fallen(sub.q[1]))
             else:
@@ -738,7 +757,7 @@ class NonlinearModel(_spec.ModelParameters):
 
         # one trajectory is milliseconds of work: chunks of a few trajectories per thread
         _parallel.run(n, work, max_chunk=64, min_chunk=1)
-        fall = {"t": np.full(n, np.nan), "cause": np.full(n, "", dtype="<U7")}
+        fall = {"t": np.full(n, np.nan), "cause": np.full(n, "", dtype="<U8")}
         if on_fall == "stop":
             self._batch_falls(t, pt, q0s, tq, options, q, u, stats, status, fall)
         result = BatchTrajectory(
@@ -763,14 +782,16 @@ class NonlinearModel(_spec.ModelParameters):
         :meth:`simulate`, reported in ``fall``, later rows NaN, status 0."""
         for i in range(status.size):
             rows = int(stats[i, 3])
-            if status[i] != self._contact and not (self.fallen(q[i, :rows]) != "").any():
+            failed = int(status[i]) in (self._contact, self._singular)
+            if not failed and not (self.fallen(q[i, :rows]) != "").any():
                 continue
             pi = pt[i if pt.shape[0] > 1 else 0][None, :]
             ti = tq[i if tq.shape[0] > 1 else 0]
             info = {"accepted": 0, "rejected": 0, "evaluations": 0}
             traj = Trajectory(t[:rows], q[i, :rows], u[i, :rows], info)
             error = (None if status[i] == 0 else
-                     ContactError("") if status[i] == self._contact else KernelError(""))
+                     ContactError("") if status[i] == self._contact else
+                     SingularError("") if status[i] == self._singular else KernelError(""))
 
             def run(times, qa, ua, pi=pi, ti=ti):
                 return self._run(pi, qa, ua, times, ti, options, "c")

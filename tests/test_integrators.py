@@ -185,3 +185,28 @@ def test_methods_are_the_spec_names():
     q0, u0 = _release()
     with pytest.raises(ValueError, match="method: expected one of"):
         wnl.simulate(BENCH, q0, u0, [0.0, 1.0], method="dop54")
+
+
+@pytest.mark.parametrize("v, roll_rate, steer_torque", [(4.5, 4.0, 0.0), (5.0, 0.5, -0.3)])
+def test_a_fall_between_output_times_is_reported(v, roll_rate, steer_torque):
+    """At rtol = atol = 1e-12 the steps between two output times carry the bicycle into a
+    configuration where the equations become singular (steer near 90 deg) before an output
+    shows the fall: reported as a fall (cause 'steer', or 'singular' with |steer| > 80 deg),
+    within 2 ms of the fall found at 1e-9, the same by simulate_many; not an exception."""
+    q0, u0 = _release(v, roll_rate)
+    T = np.array([0.0, 0.0, steer_torque])
+    t = np.linspace(0.0, 10.0, 101)
+    loose = wnl.simulate(BENCH, q0, u0, t, torques=T, method="dop853", rtol=1e-9, atol=1e-9)
+    assert loose.fall is not None
+    for method in ("rk45", "dop853"):
+        tight = wnl.simulate(BENCH, q0, u0, t, torques=T, method=method, rtol=1e-12, atol=1e-12)
+        fall = tight.fall
+        assert fall is not None and fall.cause in ("steer", "singular")
+        assert abs(fall.t - loose.fall.t) < 2e-3
+        if fall.cause == "singular":
+            assert abs(fall.q[wnl.STEER]) > np.radians(80.0)
+            assert "singular" in fall.describe()
+        batch = wnl.simulate_many(BENCH, q0, u0[None, :], t, torques=T, method=method,
+                                  rtol=1e-12, atol=1e-12)
+        assert batch.status[0] == 0
+        assert batch.fall["t"][0] == fall.t and batch.fall["cause"][0] == fall.cause
