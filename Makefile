@@ -83,7 +83,7 @@ $(BENCH_STAMP): $(STAMP)
 	touch $@
 
 bench: lib $(BENCH_STAMP)
-	$(PY) bench/run.py
+	OPENBLAS_NUM_THREADS=1 $(PY) bench/run.py
 	$(PY) bench/optimal.py --plot docs/lane_change.png
 
 clean:

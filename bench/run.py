@@ -558,10 +558,13 @@ def main(argv=None):
     rider_lean_sweep(table, args.quick)
     calls(table)
     plant_calls(table)
-    extra = [m for m in ("nonlinear", "polyroots", "explore")
+    extra = [m for m in ("nonlinear", "workprecision", "polyroots", "explore")
              if (ROOT / "bench" / f"{m}.py").exists()]
     for name in extra:
-        __import__(f"bench.{name}", fromlist=["run"]).run(table, args.quick)
+        # the work-precision figure goes beside the results file (none without one)
+        kw = ({"figure_path": pathlib.Path(args.results).parent / "workprecision.png"
+               if args.results else None} if name == "workprecision" else {})
+        __import__(f"bench.{name}", fromlist=["run"]).run(table, args.quick, **kw)
     table.show()
     memory(table, 10**6 if args.quick else 10**7)
     if not args.no_derive:
