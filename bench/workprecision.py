@@ -217,6 +217,7 @@ class Setup:
         self.torques = np.array([0.0, 0.0, case.steer_torque])
         self.t = np.linspace(0.0, case.duration, OUTPUTS)
         self.pydy = pydy
+        self.skipped = {}            # what could not be run: why
         if pydy is not None:
             rhs, meta = pydy
             mp = wnl.moore_parameters(p)
@@ -318,7 +319,11 @@ def measure(setup, tolerances, ref_signals, atol_factor=ATOL_FACTOR):
     out = []
     spacing = float(setup.t[1] - setup.t[0])
     for method in methods(wnl):
-        fixed = fixed_step(wnl, setup.P, setup.q0, method)
+        try:
+            fixed = fixed_step(wnl, setup.P, setup.q0, method)
+        except Exception as exc:    # a method this bench does not know how to call: say so
+            setup.skipped[method] = f"{type(exc).__name__}: {exc}"
+            continue
         for tol in tolerances:
             if fixed:
                 opts = {"dt": rk4_step(tol, spacing)}
@@ -326,7 +331,11 @@ def measure(setup, tolerances, ref_signals, atol_factor=ATOL_FACTOR):
             else:
                 opts = {"rtol": tol, "atol": atol_factor * tol}
                 setting = _fmt_setting(tol, atol_factor * tol)
-            tr = setup.ours(method, **opts)
+            try:
+                tr = setup.ours(method, **opts)
+            except Exception as exc:     # e.g. a KernelError: the run is reported as failed
+                setup.skipped[f"{method} at {setting}"] = f"{type(exc).__name__}: {exc}"
+                continue
             err = (state_error(setup.signals(tr.q, tr.u), ref_signals) if tr.fall is None
                    else math.inf)
             out.append(Pending(f"ours {method}", tol, setting, err, tr.stats["evaluations"],
@@ -575,6 +584,8 @@ def _run(table, quick, wnl, figure_path):
                       r.time, 1, ref=0)
         if not quick and case.key == "release":
             table.note(atol_study(setup, tolerances, sig))
+        for what, why in setup.skipped.items():
+            table.note(f"work-precision, {case.key}: ours {what} not measured: {why}")
         results.append((case, runs, agree))
     for case, runs, agree in results:
         summary = report(table, case, runs, agree)
