@@ -489,7 +489,7 @@ def figure(results, path, quick):
     fig, axes = plt.subplots(1, len(results), figsize=(6.2 * len(results), 5.0), squeeze=False)
     styles = {}
     palette = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-    for ax, (case, runs, agree) in zip(axes[0], results):
+    for ax, (case, runs, agree, default) in zip(axes[0], results):
         for name, rs in runs.items():
             if name not in styles:
                 styles[name] = (palette[len(styles) % len(palette)],
@@ -503,6 +503,9 @@ def figure(results, path, quick):
             ax.axvline(agree, color="0.6", lw=0.8, ls=":")
             ax.annotate("reference check", (agree, 0.02), xycoords=("data", "axes fraction"),
                         rotation=90, fontsize=7, color="0.4", ha="right", va="bottom")
+        if default is not None:
+            ax.plot([default.error], [default.time[1]], marker="x", ms=9, color="k", ls="none",
+                    label="pydy System.integrate, odeint's default tolerances")
         if case.key == "release":
             ax.plot([GOAL_ERROR], [GOAL_TIME], marker="*", ms=12, color="k", ls="none",
                     label=f"goal: error {GOAL_ERROR:g} in {GOAL_TIME * 1e3:g} ms")
@@ -514,10 +517,10 @@ def figure(results, path, quick):
         ax.set_title(case.title + (" (quick run)" if quick else ""), fontsize=9)
         ax.grid(True, which="major", lw=0.4, alpha=0.5)
         ax.legend(fontsize=7)
+    tols = [r.tol for rs in results[0][1].values() for r in rs]
     fig.suptitle(f"Work-precision, nonlinear Whipple bicycle, {results[0][0].duration:g} s, "
-                 f"{OUTPUTS} outputs, one thread (tolerances "
-                 f"{max(r.tol for rs in results[0][1].values() for r in rs):g} ... "
-                 f"{min(r.tol for rs in results[0][1].values() for r in rs):g})", fontsize=10)
+                 f"{OUTPUTS} outputs, one thread (tolerances {max(tols):g} ... {min(tols):g})",
+                 fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -565,7 +568,7 @@ def _run(table, quick, wnl, figure_path):
         sig, agree, text = reference(setup)
         table.note(f"work-precision, {text}")
         pending = measure(setup, tolerances, sig)
-        default = None
+        default = default_run = None
         if case.key == "release" and pydy is not None:
             # pydy's System.integrate as a user runs it: odeint at its default tolerances
             y, nfev = setup.pydy_run("odeint", None, None)
@@ -576,7 +579,7 @@ def _run(table, quick, wnl, figure_path):
                               setup.pydy_timed("odeint", None, None))
         runs = timed(pending + ([default] if default else []), rounds)
         if default is not None:
-            r = runs.pop(default.path)[0]
+            r = default_run = runs.pop(default.path)[0]
             table.add(f"work-precision: {case.title}, {case.duration:g} s, {OUTPUTS} outputs, "
                       "1 thread", f"{r.path} ({r.setting}): error {r.error:.1e}, "
                       f"{r.evaluations} rhs, drift h {r.holonomic:.0e} m, A u "
@@ -586,8 +589,8 @@ def _run(table, quick, wnl, figure_path):
             table.note(atol_study(setup, tolerances, sig))
         for what, why in setup.skipped.items():
             table.note(f"work-precision, {case.key}: ours {what} not measured: {why}")
-        results.append((case, runs, agree))
-    for case, runs, agree in results:
+        results.append((case, runs, agree, default_run))
+    for case, runs, agree, _ in results:
         summary = report(table, case, runs, agree)
         table.note(summary_note(case, summary, agree))
     table.note(f"work-precision: each time is one simulation; median, min and max over "
