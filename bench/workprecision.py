@@ -1,6 +1,6 @@
 """`make bench`, work-precision part: the time of one nonlinear Whipple simulation against its
-error, for bikegen's integrators and for the pydy peer's, over tolerances 1e-3 ... 1e-11. Numbers
-only; nothing is asserted.
+error, for bikegen's integrators and for the pydy peer's, over tolerances 1e-3 ... 1e-12 (1e-12
+so that every path reaches the accuracy 1e-10). Numbers only; nothing is asserted.
 
 Cases (:data:`CASES`), the benchmark bicycle upright and straight at 5 m/s (rear wheel rate
 u6 = -v / rR), 10 s, 101 equally spaced output times:
@@ -47,9 +47,12 @@ interpolation of time in error between two runs at adjacent tolerances that brac
 extrapolation), then our fastest path against the fastest peer path. The goal row (state error
 <= 1e-8 on the benchmark release in <= 1 ms) takes measured runs only.
 
-Times: one simulation per timing, over ROUNDS interleaved rounds (every run once per round, so
-that a noisy spell of the shared host falls on every path alike); the table shows the median,
-min and max, and the ranking and the goals use the best (min) times.
+Times: the CPU time of one simulation (every path is single-threaded: on an idle machine it is
+the wall time; on the shared host it leaves out the time the neighbours held the CPU, which the
+wall time of a long run always includes there), over ROUNDS interleaved rounds (every run once
+per round, so that a noisy spell falls on every path alike); the table shows the median, min and
+max, the ranking and the goals use the best (min) times, and a note gives the wall-clock times'
+excess over them (a measure of the host's load during the run).
 """
 
 import functools
@@ -67,7 +70,9 @@ if str(ROOT) not in sys.path:
 
 from bench import nonlinear as _peer  # noqa: E402  (the pydy build, cache and state map)
 
-TOLERANCES = tuple(10.0 ** -k for k in range(3, 12))           # 1e-3 ... 1e-11
+# 1e-3 ... 1e-12: the issue's 1e-3 ... 1e-11 and one more, so that every path's runs reach the
+# accuracy 1e-10 (a tolerance of 1e-11 gives some peers an error of 2e-10)
+TOLERANCES = tuple(10.0 ** -k for k in range(3, 13))
 QUICK_TOLERANCES = (1e-3, 1e-6, 1e-9)
 ACCURACIES = tuple(10.0 ** -k for k in range(3, 11))           # 1e-3 ... 1e-10
 REFERENCE_TOL = 1e-13
@@ -103,13 +108,14 @@ class Run(typing.NamedTuple):
     path: str
     tol: float
     setting: str             # what the tolerance became: "rtol 1e-06 atol 1e-06", "dt 2.5 ms"
-    time: tuple              # (median, min, max) s
+    time: tuple              # (median, min, max) CPU s
     error: float             # rad, rad/s
     evaluations: int
     holonomic: float         # m
     nonholonomic: float      # m/s
     energy: float            # J
     fell: bool
+    wall: tuple = (math.nan,) * 3        # (median, min, max) wall-clock s
 
 
 # -- what the comparison computes -----------------------------------------------------------
@@ -189,20 +195,31 @@ def fixed_step(wnl, P, q0, method):
 
 
 def timed_rounds(fns, rounds):
-    """Seconds per call of each of ``fns`` ({key: fn}) as (median, min, max) over ``rounds``
-    interleaved rounds (each round calls every fn once, after one warm-up call of each), so that
-    a noisy spell of the shared host falls on all paths alike."""
+    """CPU seconds per call of each of ``fns`` ({key: fn}) as (median, min, max) over
+    ``rounds`` interleaved rounds (each round calls every fn once, after one warm-up call of
+    each), and the wall-clock seconds the same way: (cpu, wall), each {key: (median, min, max)}.
+
+    CPU time (time.process_time: every thread of this process) is what a single-thread run
+    costs; on an idle machine it equals the wall time, on a shared host it leaves out the time
+    other processes held the CPU (measured here under load: a 13 ms pydy run took 45 ms of wall
+    time at best, a 1.4 ms run of ours 1.4 ms: short runs slip between the neighbours' time
+    slices, long ones do not)."""
     import statistics
     import time
     for fn in fns.values():
         fn()
-    times = {key: [] for key in fns}
+    cpu = {key: [] for key in fns}
+    wall = {key: [] for key in fns}
     for _ in range(rounds):
         for key, fn in fns.items():
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             fn()
-            times[key].append(time.perf_counter() - t0)
-    return {key: (statistics.median(ts), min(ts), max(ts)) for key, ts in times.items()}
+            c1, t1 = time.process_time(), time.perf_counter()
+            cpu[key].append(c1 - c0)
+            wall[key].append(t1 - t0)
+    stats = lambda ts: (statistics.median(ts), min(ts), max(ts))     # noqa: E731
+    return ({key: stats(ts) for key, ts in cpu.items()},
+            {key: stats(ts) for key, ts in wall.items()})
 
 
 class Setup:
@@ -361,11 +378,11 @@ def peer_name(method):
 
 def timed(pending, rounds):
     """{path: [Run]} of the pending runs timed in interleaved rounds."""
-    times = timed_rounds({k: pd.call for k, pd in enumerate(pending)}, rounds)
+    times, wall = timed_rounds({k: pd.call for k, pd in enumerate(pending)}, rounds)
     runs = {}
     for k, pd in enumerate(pending):
         runs.setdefault(pd.path, []).append(Run(pd.path, pd.tol, pd.setting, times[k], pd.error,
-                                                pd.evaluations, *pd.drifts, pd.fell))
+                                                pd.evaluations, *pd.drifts, pd.fell, wall[k]))
     return runs
 
 
@@ -430,7 +447,7 @@ def _points(runs):
 def report(table, case, runs, agree):
     """Rows of the table (a group per case), the accuracy ratios and the goal row. Returns
     [(accuracy, ours (times, path, how) or None, peer (...) or None)]."""
-    group = f"work-precision: {case.title}, {case.duration:g} s, {OUTPUTS} outputs, 1 thread"
+    group = _group(case)
     for name, rs in runs.items():
         for r in rs:
             fell = "; FELL" if r.fell else ""
@@ -476,6 +493,11 @@ def report(table, case, runs, agree):
     return summary
 
 
+def _group(case):
+    return (f"work-precision: {case.title}, {case.duration:g} s, {OUTPUTS} outputs, 1 thread, "
+            "CPU time")
+
+
 def _ms(seconds):
     return f"{seconds * 1e3:.3g} ms"
 
@@ -513,7 +535,7 @@ def figure(results, path, quick):
         ax.set_yscale("log")
         ax.invert_xaxis()
         ax.set_xlabel("state error: max |roll, steer| (rad), |their rates| (rad/s)")
-        ax.set_ylabel("time per simulation, best of the rounds (s)")
+        ax.set_ylabel("CPU time per simulation, best of the rounds (s)")
         ax.set_title(case.title + (" (quick run)" if quick else ""), fontsize=9)
         ax.grid(True, which="major", lw=0.4, alpha=0.5)
         ax.legend(fontsize=7)
@@ -580,8 +602,7 @@ def _run(table, quick, wnl, figure_path):
         runs = timed(pending + ([default] if default else []), rounds)
         if default is not None:
             r = default_run = runs.pop(default.path)[0]
-            table.add(f"work-precision: {case.title}, {case.duration:g} s, {OUTPUTS} outputs, "
-                      "1 thread", f"{r.path} ({r.setting}): error {r.error:.1e}, "
+            table.add(_group(case), f"{r.path} ({r.setting}): error {r.error:.1e}, "
                       f"{r.evaluations} rhs, drift h {r.holonomic:.0e} m, A u "
                       f"{r.nonholonomic:.0e} m/s, E {r.energy:.0e} J", "per simulation",
                       r.time, 1, ref=0)
@@ -593,8 +614,14 @@ def _run(table, quick, wnl, figure_path):
     for case, runs, agree, _ in results:
         summary = report(table, case, runs, agree)
         table.note(summary_note(case, summary, agree))
-    table.note(f"work-precision: each time is one simulation; median, min and max over "
-               f"{rounds} interleaved rounds (every run once per round, after one warm-up "
+    slow = [r.wall[1] / r.time[1] for _, runs, _, _ in results for rs in runs.values()
+            for r in rs if r.time[1] > 0]
+    table.note(f"work-precision: the host's load during the timing: best wall-clock time / best "
+               f"CPU time of the same run, median {np.median(slow):.2f}, largest "
+               f"{max(slow):.2f} (1.00 on an idle machine)" if slow else
+               "work-precision: no run timed")
+    table.note(f"work-precision: each time is the CPU time of one simulation; median, min and "
+               f"max over {rounds} interleaved rounds (every run once per round, after one warm-up "
                f"call each); adaptive paths rtol = tol, atol = {ATOL_FACTOR:g} tol; fixed-step "
                f"paths dt = 0.1 s / ceil(0.1 s / ({RK4_STEP_SCALE:g} s tol^(1/4))); ratio rows: "
                "the fastest peer path's time over our fastest path's at the accuracy, each "
