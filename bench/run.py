@@ -548,7 +548,9 @@ def main(argv=None):
     args = ap.parse_args(argv)
     from bikegen import whipple
     import datetime
-    header = [f"{datetime.date.today().isoformat()}, {machine()}, {os.cpu_count()} CPUs",
+    load = (" (load average {:.1f} {:.1f} {:.1f} at the start)".format(*os.getloadavg())
+            if hasattr(os, "getloadavg") else "")
+    header = [f"{datetime.date.today().isoformat()}, {machine()}, {os.cpu_count()} CPUs{load}",
               f"bikegen backend {whipple.backend()}; Python {sys.version.split()[0]}, "
               f"numpy {np.__version__}" + ("; --quick sizes" if args.quick else "")]
     print("bikegen bench: " + "; ".join(header))
