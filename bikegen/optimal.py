@@ -31,9 +31,15 @@ neighbouring points linearly, y = (q, u), y' = (u, a):
   + h (y'_{i-1} - y'_i) / 8, y_i - y_{i-1} = h (y'_{i-1} + 4 y'_m + y'_i) / 6; the residual at
   every node and midpoint; Simpson's rule.
 
+With backward Euler the accelerations need not be decision variables: a_i = (u_i - u_{i-1}) / h
+is substituted into the residual (``Problem(eliminate=True)``, the default), which removes them
+and the speeds' collocation equations, a quarter of IPOPT's linear system (Whipple: 4123
+variables and 3759 equations instead of 5555 and 5191 for 180 nodes), for the same NLP.
+
 IPOPT gets exact first and second derivatives: the Jacobian of the constraints and the Hessian
 of the Lagrangian are assembled from the point kernels (block-sparse; the collocation rows are
-constant). A failed solve is a result (``Solution.success`` False, ``status`` IPOPT's word), not
+constant; with the accelerations substituted, J D and D^T H D of the constant expansion
+x = D z of the decision variables z into the point variables). A failed solve is a result (``Solution.success`` False, ``status`` IPOPT's word), not
 an exception; bad problems (bounds, shapes, names, a non-finite guess) raise ValueError naming
 the argument.
 """
@@ -198,10 +204,16 @@ class Problem:
     the model's torques; the others are zero). Then :meth:`bound`, :meth:`fix`, :meth:`track`,
     :meth:`effort`, and :meth:`solve` (the NLP is built on the first solve, or by
     :meth:`build`).
+
+    ``eliminate``: with backward Euler, the accelerations are not decision variables but the
+    differences a_i = (u_i - u_{i-1}) / h substituted into the residual (the same NLP with
+    fewer variables and constraints: IPOPT's linear systems are a quarter smaller); ignored
+    when an acceleration is bounded or fixed, and by the other methods, whose collocation
+    equations do not give a_i point by point.
     """
 
     def __init__(self, p, nodes, duration, method="backward_euler", inputs=None,
-                 model="whipple", compiled=None):
+                 model="whipple", compiled=None, eliminate=True):
         self.model = m = optimal_model(model, compiled)
         P = m.parameters.parameters(p)
         if P.shape != ():
@@ -219,7 +231,10 @@ class Problem:
         for name in inputs:
             if name not in m.torques:
                 raise ValueError(f"inputs: unknown torque {name!r}; known: {', '.join(m.torques)}")
+        if not isinstance(eliminate, bool):
+            raise ValueError(f"eliminate: expected True or False, got {eliminate!r}")
         self.nodes, self.duration, self.method, self.inputs = int(nodes), duration, method, inputs
+        self.eliminate = eliminate
         self.h = duration / (nodes - 1)
         N = self.nodes
         if method == "hermite_simpson":
@@ -241,6 +256,7 @@ class Problem:
             self.lower[unused, sl] = self.upper[unused, sl] = 0.0
         self.terms = []
         self._solver = None
+        self._keep, self._expansion = None, None
         self.build_seconds = None
 
     # -- problem definition ---------------------------------------------------------------
@@ -335,8 +351,10 @@ class Problem:
         return w
 
     # -- the NLP ----------------------------------------------------------------------------
-    def _collocation(self):
-        """The constant matrix L of the linear collocation equations L z = 0 (triplets)."""
+    def _collocation(self, speeds=True):
+        """The constant matrix L of the linear collocation equations L x = 0 in the point
+        variables x (triplets); ``speeds`` False leaves out the rows of the speeds (backward
+        Euler with the accelerations eliminated satisfies them identically)."""
         m, h = self.model, self.h
         nx, nq = m.nx, m.nq
         oq, ou, oa = m.offsets["q"], m.offsets["u"], m.offsets["a"]
@@ -349,8 +367,9 @@ class Problem:
                 cols.append(pt * nx + off + j)
                 vals.append(coef)
 
+        pairs = ((oq, ou), (ou, oa)) if speeds else ((oq, ou),)
         for i in range(1, self.nodes):
-            for y, dy in ((oq, ou), (ou, oa)):
+            for y, dy in pairs:
                 if self.method == "backward_euler":
                     add(i, y, 1.0), add(i - 1, y, -1.0), add(i, dy, -h)
                 elif self.method == "trapezoidal":
@@ -365,6 +384,52 @@ class Problem:
                 row += nq
         return np.array(rows), np.array(cols), np.array(vals), row
 
+    def eliminates(self):
+        """Whether the accelerations are substituted, not decision variables (``eliminate``:
+        backward Euler with every acceleration free at the collocation points)."""
+        m = self.model
+        sl = slice(m.offsets["a"], m.offsets["a"] + m.nq)
+        return (self.eliminate and self.method == "backward_euler"
+                and bool(np.all(np.isinf(self.lower[self.residual_points, sl])))
+                and bool(np.all(np.isinf(self.upper[self.residual_points, sl]))))
+
+    def _decisions(self):
+        """(mask of the point variables that are decision variables (nx,), the constant
+        expansion D (nx P x n P, or None for the identity) with x = D z)."""
+        ca = _casadi()
+        m = self.model
+        keep = np.ones(m.nx, dtype=bool)
+        if not self.eliminates():
+            return keep, None
+        oa, ou, nq = m.offsets["a"], m.offsets["u"], m.nq
+        keep[oa:oa + nq] = False
+        nx, nk, npts = m.nx, int(keep.sum()), self.point_times.size
+        col = np.cumsum(keep) - 1               # column of a kept variable within its point
+        pts = np.arange(npts)
+        rows = [(pts[:, None] * nx + np.flatnonzero(keep)[None, :]).ravel()]
+        cols = [(pts[:, None] * nk + col[keep][None, :]).ravel()]
+        vals = [np.ones(rows[0].size)]
+        inv_h = 1.0 / self.h
+        j = np.arange(nq)
+        for shift, coef in ((0, inv_h), (1, -inv_h)):     # a_i = (u_i - u_{i-1}) / h, i >= 1
+            rows.append((pts[1:, None] * nx + oa + j[None, :]).ravel())
+            cols.append(((pts[1:, None] - shift) * nk + col[ou + j][None, :]).ravel())
+            vals.append(np.full(rows[-1].size, coef))
+        rows, cols, vals = (np.concatenate(v) for v in (rows, cols, vals))
+        D = ca.DM.triplet(rows.tolist(), cols.tolist(), vals.tolist(), nx * npts, nk * npts)
+        return keep, D
+
+    def _expand(self, zpts):
+        """The point variables x (P, nx) of decision variables (P, n) (x = D z)."""
+        if self._expansion is None:
+            return zpts.copy()
+        m = self.model
+        x = np.zeros((zpts.shape[0], m.nx))
+        x[:, self._keep] = zpts
+        ou, oa, nq = m.offsets["u"], m.offsets["a"], m.nq
+        x[1:, oa:oa + nq] = (x[1:, ou:ou + nq] - x[:-1, ou:ou + nq]) / self.h
+        return x
+
     def build(self):
         """Build the NLP and its IPOPT solver (done by the first :meth:`solve`)."""
         ca = _casadi()
@@ -376,9 +441,12 @@ class Problem:
         nres = res_pts.size
         if not self.terms:
             raise ValueError("objective: add a term (track, effort) before solving")
-        z = ca.MX.sym("z", nx * npts)
+        self._keep, D = self._decisions()
+        self._expansion = D
+        nz = int(self._keep.sum()) * npts
+        z = ca.MX.sym("z", nz)
         p = ca.MX.sym("p", self.p.size)
-        X = ca.reshape(z, nx, npts)
+        X = ca.reshape(z if D is None else ca.mtimes(D, z), nx, npts)
         # objective: sum over points of quadrature weight x integrand (one SX function)
         xs, ts, ws = ca.SX.sym("x", nx), ca.SX.sym("t"), ca.SX.sym("w")
         integrands = [self._integrand(term, xs, ts, ca) for _, _, term in self.terms]
@@ -392,8 +460,10 @@ class Problem:
         W = ca.DM(wq).T
         f = ca.sum2(stage_fn.map(npts)(X, T, W))
         # constraints: collocation (constant rows) then the residual at its points
-        rows, cols, vals, nlin = self._collocation()
+        rows, cols, vals, nlin = self._collocation(speeds=D is None)
         L = ca.DM.triplet(rows.tolist(), cols.tolist(), vals.tolist(), nlin, nx * npts)
+        if D is not None:
+            L = ca.mtimes(L, D)
         Xres = X[:, res_pts.tolist()] if nres < npts else X
         g = ca.vertcat(ca.mtimes(L, z), ca.vec(m.point_kernel.map(nres)(Xres, p)))
         # Jacobian: L above the block rows of the point Jacobians (nonzeros in block order)
@@ -408,6 +478,8 @@ class Problem:
         # nonzeros of the mapped blocks are block after block; the global CCS order sorts
         # them by column then row
         Jres = ca.MX(sp_res, Jblk.nz[order.tolist()]) if nres else ca.MX(0, nx * npts)
+        if D is not None:                     # chain rule: d r / d z = (d r / d x) D
+            Jres = ca.mtimes(Jres, D)
         g_kernel = ca.vertcat(ca.mtimes(L, z), ca.vec(m.point_kernel.map(nres)(Xres, p)))
         jac_g = ca.Function("nlp_jac_g", [z, p], [g_kernel, ca.vertcat(L, Jres)],
                             ["x", "p"], ["g", "jac_g_x"])
@@ -432,6 +504,8 @@ class Problem:
                                    (hrow[None, :] + nx * kk[:, None]).ravel().tolist(),
                                    (hcol[None, :] + nx * kk[:, None]).ravel().tolist())
         H = ca.MX(sp_h, Hblk.nz[:])
+        if D is not None:                     # D^T H D, upper triangle
+            H = ca.triu(ca.mtimes(D.T, ca.mtimes(ca.triu2symm(H), D)))
         hess = ca.Function("nlp_hess_l", [z, p, lam_f, lam_g], [H],
                            ["x", "p", "lam_f", "lam_g"], ["hess_gamma_x_x"])
         self._g_parts = (nlin, nres * nr)
@@ -506,12 +580,13 @@ class Problem:
             raise ValueError(f"guess: expected shape {shape}, got {x0.shape}")
         if not np.all(np.isfinite(x0)):
             raise ValueError("guess: holds NaN or infinite values")
-        if self._solver is None:
-            self.build()
+        if self._solver is None or self.eliminates() != (self._expansion is not None):
+            self.build()                      # (a bound or fix on an acceleration since)
         solver = self._ipopt(verbose, options)
-        x0 = np.clip(x0, self.lower, self.upper)
-        args = dict(x0=x0.ravel(), lbx=self.lower.ravel(), ubx=self.upper.ravel(), lbg=0.0,
-                    ubg=0.0, p=self.p)
+        keep = self._keep
+        x0 = np.clip(x0, self.lower, self.upper)[:, keep]
+        args = dict(x0=x0.ravel(), lbx=self.lower[:, keep].ravel(),
+                    ubx=self.upper[:, keep].ravel(), lbg=0.0, ubg=0.0, p=self.p)
         if warm is not None and getattr(warm, "_multipliers", None) is not None:
             lam_x, lam_g = warm._multipliers
             if lam_x.size == x0.size and lam_g.size == sum(self._g_parts):
@@ -528,7 +603,8 @@ class Problem:
             status, success, iterations = f"error: {str(exc).splitlines()[-1]}", False, -1
             z, multipliers = x0.ravel(), None
         solve_seconds = time.perf_counter() - t0
-        sol = self._solution(z.reshape(shape), status, success, iterations, solve_seconds)
+        sol = self._solution(self._expand(z.reshape(x0.shape)), status, success, iterations,
+                             solve_seconds)
         sol._multipliers = multipliers
         return sol
 
@@ -637,12 +713,14 @@ class LaneChange:
 
 
 def lane_change_problem(p, nodes=None, duration=None, offset=None, length=None, straight=None,
-                        weight=None, method="backward_euler", model="whipple", compiled=None):
+                        weight=None, method="backward_euler", model="whipple", compiled=None,
+                        eliminate=True):
     """The paper's problem as a :class:`Problem` (defaults :data:`LANE_CHANGE`): inputs Tp
     (pedal, on the rear wheel alone) and T7 (steer), each within +-20 N m; the initial state
     q1..q4, q6..q8 = 0 at t = duration / nodes (the paper's t1, which lands on the second node)
     and the final q1 = length, q2 = offset, q3 = q4 = q7 = 0; the state bounds of
-    :func:`lane_change_bounds`; J = (1 - w) int (q2 - target(q1))^2 dt + w int (Tp^2 + T7^2) dt."""
+    :func:`lane_change_bounds`; J = (1 - w) int (q2 - target(q1))^2 dt + w int (Tp^2 + T7^2) dt;
+    ``eliminate`` as :class:`Problem`'s."""
     d = dict(LANE_CHANGE)
     for k, v in dict(nodes=nodes, duration=duration, offset=offset, length=length,
                      straight=straight, weight=weight).items():
@@ -654,7 +732,7 @@ def lane_change_problem(p, nodes=None, duration=None, offset=None, length=None, 
         raise ValueError(f"straight: expected 0 <= 2 straight < length, got {d['straight']!r} "
                          f"with length {d['length']!r}")
     prob = Problem(p, d["nodes"], d["duration"], method=method, inputs=["Tp", "T7"],
-                   model=model, compiled=compiled)
+                   model=model, compiled=compiled, eliminate=eliminate)
     for name, (lo, hi) in lane_change_bounds(d["offset"], d["length"]).items():
         prob.bound(name, lo, hi)
     for name in ("Tp", "T7"):

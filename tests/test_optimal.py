@@ -225,6 +225,47 @@ def test_warm_start_from_a_neighbouring_offset(coarse, browser):
     assert warm.cost == pytest.approx(cold.cost, rel=1e-6)
 
 
+def test_substituted_accelerations_give_the_same_optimum(coarse, browser):
+    """Backward Euler with the accelerations substituted (the default) and with them as
+    decision variables under their collocation equations: one NLP, so one optimum (cost to
+    1e-7 relative, IPOPT's tolerance being 1e-8; trajectories to 1e-5), the first with
+    8 (N - 1) fewer variables and equations."""
+    assert coarse.problem.eliminates()
+    full = optimal.lane_change_problem(browser, nodes=40, duration=2.0, length=8.0,
+                                       straight=2.5, eliminate=False)
+    assert not full.eliminates()
+    r = full.solve(optimal.diagonal_guess(full))
+    assert r.success, r.status
+    assert r.cost == pytest.approx(coarse.cost, rel=1e-7)
+    np.testing.assert_allclose(r.q, coarse.solution.q, atol=1e-5)
+    np.testing.assert_allclose(r.torques, coarse.solution.torques, atol=1e-4)      # N m
+    n = 8 * (40 - 1)
+    assert sum(full._g_parts) - sum(coarse.problem._g_parts) == n
+    assert full._keep.sum() - coarse.problem._keep.sum() == 8
+    # the substituted accelerations are the differences of the speeds
+    sol = coarse.solution
+    oa = coarse.problem.model.offsets["a"]
+    np.testing.assert_allclose(sol.x[1:, oa:oa + 8], np.diff(sol.u, axis=0) / full.h,
+                               rtol=1e-12, atol=1e-12)
+
+
+def test_a_bounded_acceleration_is_a_decision_variable(browser):
+    """Bounding an acceleration keeps the accelerations as variables (they cannot be
+    substituted), and the bound holds at the optimum."""
+    prob = optimal.lane_change_problem(browser, nodes=30, duration=2.0, length=8.0,
+                                       straight=2.5)
+    guess = optimal.diagonal_guess(prob)
+    free = prob.solve(guess)
+    k = prob.model.index("u7'")
+    worst = np.abs(free.x[1:, k]).max()
+    prob.bound("u7'", -0.5 * worst, 0.5 * worst)
+    assert not prob.eliminates()
+    r = prob.solve(guess)
+    assert r.success, r.status
+    assert np.all(np.abs(r.x[1:, k]) <= 0.5 * worst * (1 + 1e-8))
+    assert r.cost > free.cost
+
+
 def test_lane_change_figure(coarse, tmp_path):
     pytest.importorskip("matplotlib")
     fig = optimal.lane_change_figure(coarse, tmp_path / "lane.png")
