@@ -90,12 +90,12 @@ kernels = Extension(
 
 # generated/optimal: the trajectory optimizer's point kernels in CasADi's external-function
 # convention (bikegen.optimal loads them with casadi.external), a library of their own: about
-# 1.3 MB of straight-line code, compiled at -O0 (3 s; -O2 takes 1.5 min for a 2.7x faster
-# Hessian, while IPOPT's linear algebra dominates a solve).
+# 1.3 MB of straight-line code in parts of 250 instructions (derive/analyses/optimal.py),
+# compiled at -O1 (8 s of CPU here; the Hessian 2.5x faster than at -O0, as fast as -O2).
 optimal = Extension(
     "bikegen._optimal",
     sources=sorted(glob.glob("generated/optimal/*.c")),
-    extra_compile_args=["-std=c99", "-O0"],
+    extra_compile_args=["-std=c99", "-O1"],
     py_limited_api=False,
 )
 

@@ -52,12 +52,12 @@ class Program:
     statements: list
 
 
-def print_function(fn, backend, inputs=None, outputs=None):
+def print_function(fn, backend, inputs=None, outputs=None, work="w{k}"):
     """Print CasADi Function ``fn`` for ``backend`` ('c' or 'numpy').
 
     ``inputs[i]`` / ``outputs[i]`` give the expression used to read input i's element k and to
     write output i's element k, as format strings with ``{k}``; defaults: ``in{i}[{k}]`` and
-    ``out{i}[{k}]``.
+    ``out{i}[{k}]``. ``work``: work slot k (default the scalar ``w{k}``; ``w[{k}]`` an array).
     """
     if backend not in ("c", "numpy"):
         raise ValueError(backend)
@@ -78,20 +78,22 @@ def print_function(fn, backend, inputs=None, outputs=None):
         op = fn.instruction_id(k)
         i_in = fn.instruction_input(k)
         i_out = fn.instruction_output(k)
+        out = work.format(k=i_out[0])
+        args = [work.format(k=j) for j in i_in[:2]]
         if op == ca.OP_INPUT:
-            lines.append(f"w{i_out[0]} = {inputs[i_in[0]].format(k=i_in[1])}")
+            lines.append(f"{out} = {inputs[i_in[0]].format(k=i_in[1])}")
         elif op == ca.OP_OUTPUT:
-            lines.append(f"{outputs[i_out[0]].format(k=i_out[1])} = w{i_in[0]}")
+            lines.append(f"{outputs[i_out[0]].format(k=i_out[1])} = {args[0]}")
         elif op == ca.OP_CONST:
-            lines.append(f"w{i_out[0]} = {_const(fn.instruction_constant(k))}")
+            lines.append(f"{out} = {_const(fn.instruction_constant(k))}")
         elif op in _BINARY:
-            lines.append(f"w{i_out[0]} = " + _BINARY[op].format(a=f"w{i_in[0]}", b=f"w{i_in[1]}"))
+            lines.append(f"{out} = " + _BINARY[op].format(a=args[0], b=args[1]))
         elif op in _POW:
-            lines.append(f"w{i_out[0]} = " + pw.format(a=f"w{i_in[0]}", b=f"w{i_in[1]}"))
+            lines.append(f"{out} = " + pw.format(a=args[0], b=args[1]))
         elif op == ca.OP_ATAN2:
-            lines.append(f"w{i_out[0]} = " + atan2.format(a=f"w{i_in[0]}", b=f"w{i_in[1]}"))
+            lines.append(f"{out} = " + atan2.format(a=args[0], b=args[1]))
         elif op in unary:
-            lines.append(f"w{i_out[0]} = " + unary[op].format(a=f"w{i_in[0]}"))
+            lines.append(f"{out} = " + unary[op].format(a=args[0]))
         else:
             raise NotImplementedError(f"CasADi operation {op} in {fn.name()}")
     return Program(
@@ -104,16 +106,16 @@ def print_function(fn, backend, inputs=None, outputs=None):
     )
 
 
-def program(fn, backend, doc, inputs=None, outputs=None):
+def program(fn, backend, doc, inputs=None, outputs=None, work="w{k}"):
     """Print CasADi Function ``fn`` for a template (the C kernels are laid out by the macro in
     templates/c/kernel.j2).
 
     C reads ``in<i>[k]`` and writes ``out<i>[k]``; ``c_parameters`` is the kernel's parameter
-    list and ``void_inputs`` the inputs its statements never read (cast to void, for -Wextra).
-    numpy reads ``inputs[i]`` and writes ``outputs[i]`` (format strings with ``{k}``; default
-    ``p[{k}]`` and ``out[{k}]``)."""
+    list and ``void_inputs`` the inputs its statements never read (cast to void, for -Wextra);
+    ``work`` as :func:`print_function`'s. numpy reads ``inputs[i]`` and writes ``outputs[i]``
+    (format strings with ``{k}``; default ``p[{k}]`` and ``out[{k}]``)."""
     if backend == "c":
-        prog = print_function(fn, "c")
+        prog = print_function(fn, "c", work=work)
         prog.c_parameters = ([f"const double *restrict in{i}" for i in range(fn.n_in())]
                              + [f"double *restrict out{i}" for i in range(fn.n_out())])
         prog.void_inputs = [f"in{i}" for i in range(fn.n_in())

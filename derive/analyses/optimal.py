@@ -29,6 +29,12 @@ printed from the same CasADi functions. The C file is not part of the strict C l
 ``generated/c`` (about 1.3 MB of straight-line code: the Hessian alone has some 32000
 instructions), so that the C test programs do not compile it twice.
 
+Each kernel is printed in parts of at most :data:`PART` instructions, functions of their own
+that share the kernel's work vector ``w[]`` (CasADi's slots, reused): a compiler's register
+allocation is superlinear in the size of one function, so that one function of 32000
+instructions took GCC 12 40 s of CPU at -O1 (65 % of it assigning registers), the parts 8 s, for
+kernels as fast (the Hessian 2.5 times faster than at -O0).
+
 Torques. T lists the model's torques, then the *unreacted* torques declared for the model: a
 torque on one body with no reaction on another (Stienstra, Brockie & Moore (2023) drive the rear
 wheel with such a pedal torque; the model's own T6 is reacted by the rear frame). Their
@@ -155,20 +161,33 @@ def functions(module, fns, kane=None):
     return out, layout
 
 
+#: Instructions per printed part of a kernel (module docstring; GCC 12 at -O1: 100 -> 7 s,
+#: 250 -> 8 s, 500 -> 10 s, 1000 -> 13 s of CPU for the three kernels, all equally fast).
+PART = 250
+
+
 def _sparsity(sp_):
     """CasADi's column-compressed pattern [nrow, ncol, colind..., row...]."""
     return [sp_.size1(), sp_.size2()] + list(sp_.colind()) + list(sp_.row())
 
 
 def c_programs(fns):
-    """The printed kernels (nonzeros as dense vectors) with their CasADi-interface facts."""
+    """The printed kernels (nonzeros as dense vectors, work slots in the array ``w``) with their
+    CasADi-interface facts; ``parts``: the statements in parts of at most :data:`PART`, and
+    ``part_void_inputs``: the inputs each part does not read."""
     progs = []
     for f, (_, doc) in zip(fns, FUNCTIONS):
         ins = [ca.SX.sym(f.name_in(i), f.sparsity_in(i)) for i in range(f.n_in())]
         expr = f.call(ins)[0]
         dense = ca.Function(f.name(), ins, [ca.vertcat(*expr.nonzeros())],
                             [f.name_in(i) for i in range(f.n_in())], [f.name_out(0)])
-        prog = program(dense, "c", doc)
+        prog = program(dense, "c", doc, work="w[{k}]")
+        prog.parts = [prog.statements[k:k + PART] for k in range(0, len(prog.statements), PART)]
+        names = [f"in{i}" for i in range(f.n_in())]
+        prog.part_void_inputs = [[n for n in names if not any(f"{n}[" in s for s in part)]
+                                 for part in prog.parts]
+        prog.part_void_outputs = [not any("out0[" in s for s in part) for part in prog.parts]
+        prog.c_arguments = names + ["out0"]
         prog.sparsity_in = [_sparsity(f.sparsity_in(i)) for i in range(f.n_in())]
         prog.sparsity_out = [_sparsity(f.sparsity_out(0))]
         progs.append(prog)
