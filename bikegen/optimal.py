@@ -57,6 +57,13 @@ from . import spec as _spec
 #: Collocation methods (module docstring).
 METHODS = ("backward_euler", "trapezoidal", "hermite_simpson")
 
+#: IPOPT options besides the paper's gradient-based scaling (its tolerances are IPOPT's
+#: defaults, kept): MUMPS without the permutation and scaling it otherwise chooses at its
+#: analysis of the first KKT matrix (ICNTL(6) = 7, automatic; IPOPT analyses once). Measured on
+#: the lane changes #1-#3 at offsets 0.5-2 m: the same optima in 183 instead of 301 iterations
+#: in total, and half the CPU time (bench/optimal.py). Options given to a solve override these.
+IPOPT_OPTIONS = {"mumps_permuting_scaling": 0}
+
 
 def _casadi():
     try:
@@ -520,6 +527,7 @@ class Problem:
         key = (bool(verbose), json.dumps(options or {}, sort_keys=True))
         if key not in self._solver:
             opts = {"ipopt.nlp_scaling_method": "gradient-based", "ipopt.sb": "yes",
+                    **{f"ipopt.{k}": v for k, v in IPOPT_OPTIONS.items()},
                     "ipopt.print_level": 5 if verbose else 0, "print_time": False,
                     "error_on_fail": False, "calc_lam_p": False, **self._derivatives}
             opts.update({f"ipopt.{k}" if not k.startswith("ipopt.") else k: v
@@ -853,6 +861,6 @@ def lane_change_figure(result, path=None):
     return fig
 
 
-__all__ = ["METHODS", "LANE_CHANGE", "OptimalModel", "Problem", "Solution", "LaneChange",
+__all__ = ["METHODS", "IPOPT_OPTIONS", "LANE_CHANGE", "OptimalModel", "Problem", "Solution", "LaneChange",
            "optimal_model", "lane_change", "lane_change_problem", "lane_change_bounds",
            "lane_target", "diagonal_guess", "lane_change_figure", "where"]
