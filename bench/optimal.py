@@ -3,7 +3,8 @@ Optimizations #1-#3, solved by bikegen.optimal and by the peer tools the paper u
 0.1.0 + opty 1.5.0 + IPOPT, bench/optimal_peer.py, one subprocess per problem) from the same
 initial guess in the same run. Reports the paper's figures, IPOPT iterations, one-off costs
 (our problem build; their equations of motion and opty's problem with its code generation) and
-solve times (median and min over repeats: the machine is shared). No assertions.
+solve times (wall: median and min over repeats; CPU: median, the measure that holds while the
+shared machine is loaded). No assertions.
 
     python bench/optimal.py [--bikes Browser Pista Fisher] [--repeat 5] [--no-peer]
         [--results bench/results_optimal.md] [--json rows.json] [--plot lane.png]
@@ -84,6 +85,7 @@ def peer(name, prob, guess, repeat):
             "iterations": int(r["iterations"]), "status": str(r["message"]),
             "eom_seconds": float(r["eom_seconds"]), "problem_seconds": float(r["problem_seconds"]),
             "solve_seconds": [float(s) for s in r["solve_seconds"]],
+            "solve_cpu_seconds": [float(s) for s in r["solve_cpu_seconds"]],
             "states": r["states"], "inputs": r["inputs"]}, None
 
 
@@ -136,18 +138,21 @@ def main(argv=None):
                     f"| {pr['mean_tracking_error']:.4e} | {pr['iterations']} "
                     f"| {one_off:.1f} (EoM {pr['eom_seconds']:.1f} + problem "
                     f"{pr['problem_seconds']:.1f}) | {statistics.median(pr['solve_seconds']):.2f} "
-                    f"({min(pr['solve_seconds']):.2f}) | |")
+                    f"({min(pr['solve_seconds']):.2f}) "
+                    f"| {statistics.median(pr['solve_cpu_seconds']):.2f} |")
                 diff = np.abs(pr["states"][1] - res.solution.q[:, 1]).max()
                 row["peer"] = {k2: v for k2, v in pr.items() if k2 not in ("states", "inputs")}
                 row["peer"]["max_q2_difference_m"] = float(diff)
                 row["ratios"] = {"build": one_off / build,
-                                 "solve": min(pr["solve_seconds"]) / min(walls)}
+                                 "solve": min(pr["solve_seconds"]) / min(walls),
+                                 "solve_cpu": min(pr["solve_cpu_seconds"]) / min(cpus)}
         rows.append(row)
     say()
     for row in rows:
         if "ratios" in row:
             say(f"{row['bike']}: one-off {row['ratios']['build']:.0f}x, solve (best of repeats) "
-                f"{row['ratios']['solve']:.1f}x faster than the peer; their optimum is "
+                f"{row['ratios']['solve']:.1f}x (CPU {row['ratios']['solve_cpu']:.1f}x) faster than "
+                f"the peer; their optimum is "
                 f"{(row['peer']['cost'] / row['ours']['cost'] - 1) * 100:+.2f} % of ours in cost, "
                 f"max |q2 difference| {row['peer']['max_q2_difference_m'] * 1e3:.1f} mm")
     say("(goals: build <= 1 s, solve of #1 <= 0.5 s, >= 3x faster than opty in build and in solve)")

@@ -149,12 +149,13 @@ def main(argv=None):
             states[moore] = guess["states"]
             z0 = np.concatenate([states.ravel(), guess["inputs"].ravel()])
             problem.add_option("print_level", 0)
-            times, iterations = [], []
+            times, cpus, iterations = [], [], []
             for _ in range(max(1, args.repeat)):
                 problem.obj_value = []          # opty records one value per IPOPT iteration
-                s0 = time.perf_counter()
+                s0, c0 = time.perf_counter(), time.process_time()
                 z, info = problem.solve(z0.copy())
                 times.append(time.perf_counter() - s0)
+                cpus.append(time.process_time() - c0)
                 iterations.append(len(problem.obj_value) - 1)
         finally:
             os.chdir(cwd)
@@ -164,7 +165,8 @@ def main(argv=None):
     np.savez(args.out, states=states, inputs=inputs, cost=float(info["obj_val"]),
              status=int(info["status"]), message=str(info["status_msg"]),
              iterations=iterations[-1],
-             eom_seconds=t_eom, problem_seconds=t_problem, solve_seconds=np.array(times))
+             eom_seconds=t_eom, problem_seconds=t_problem, solve_seconds=np.array(times),
+             solve_cpu_seconds=np.array(cpus))
     print(json.dumps({"bike": args.bike, "cost": float(info["obj_val"]), "status": int(info["status"]),
                       "iterations": iterations, "eom_s": t_eom, "problem_s": t_problem,
                       "solve_s": times}))
