@@ -173,6 +173,20 @@ def load(name_or_path, bicycle=None, uncertainties=False):
         raise ValueError(f"rider file {str(name_or_path)!r} not found")
     file = candidate if candidate.is_file() else path(str(name_or_path), bicycle)
     entries = _params.read_parameter_file(file, PARAMETERS + (LATERAL,))
+    return _from_entries(entries, file, uncertainties)
+
+
+def parse(text, source="<text>", uncertainties=False):
+    """:func:`load` of a rider file's text already in memory (a str or an iterable of lines);
+    ``source`` is the name its errors give in place of a file's path (an uploaded file's
+    name)."""
+    entries = _params.parameter_entries(text, PARAMETERS + (LATERAL,), source)
+    return _from_entries(entries, source, uncertainties)
+
+
+def _from_entries(entries, file, uncertainties):
+    """The rider of parsed entries (``params.parameter_entries``), checked; errors name
+    ``file`` and the line."""
     missing = [n for n in PARAMETERS if n not in entries]
     if missing:
         raise ValueError(f"{file}: missing rider parameter(s): " + ", ".join(missing))
@@ -271,6 +285,19 @@ def _shipped_bicycle(bike):
     return None
 
 
+def check_without_rider(bike):
+    """ValueError if ``bike`` (a name or a file, as ``bicycles.load`` takes) is a shipped
+    bicycle whose body B already includes a rider (:data:`BICYCLES_WITH_RIDER`); otherwise
+    the shipped bicycle's name, or None for another file."""
+    shipped = _shipped_bicycle(bike)
+    if shipped in BICYCLES_WITH_RIDER:
+        seats = sorted({b for _, _, b in _shipped().values() if b})
+        raise ValueError(f"bicycle {bike!r} already includes a rider in its rear frame B; put "
+                         f"the rider on a bicycle without one (the shipped riders were "
+                         f"measured on {', '.join(seats)})")
+    return shipped
+
+
 def bicycle_with_rider(bike, rider):
     """Benchmark parameters of a bicycle given by name or file (as ``bicycles.load``) with a
     rider given by name or file (as :func:`load`; a rider named without its bicycle, e.g.
@@ -279,12 +306,7 @@ def bicycle_with_rider(bike, rider):
     A shipped bicycle that already includes a rider (:data:`BICYCLES_WITH_RIDER`) is refused
     with a ValueError; for any other bicycle file it is the caller's claim that it holds no
     rider."""
-    shipped = _shipped_bicycle(bike)
-    if shipped in BICYCLES_WITH_RIDER:
-        seats = sorted({b for _, _, b in _shipped().values() if b})
-        raise ValueError(f"bicycle {bike!r} already includes a rider in its rear frame B; put "
-                         f"the rider on a bicycle without one (the shipped riders were "
-                         f"measured on {', '.join(seats)})")
+    shipped = check_without_rider(bike)
     candidate = pathlib.Path(str(rider))
     hint = None if candidate.is_file() or str(rider).lower() in _shipped() else shipped
     return with_rider(_bicycles.load(bike), load(rider, bicycle=hint))

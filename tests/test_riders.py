@@ -320,11 +320,21 @@ def test_file_errors_name_file_line_and_parameter(tmp_path):
         f = _write(tmp_path, text)
         with pytest.raises(ValueError, match=re.escape(str(f)) + message):
             riders.load(f)
+        # text in memory (an upload): the same message, naming the source given
+        with pytest.raises(ValueError, match=re.escape("Mine.txt") + message):
+            riders.parse(text, "Mine.txt")
 
 
 def test_file_extras_and_small_lateral_offset_are_accepted(tmp_path):
     f = _write(tmp_path, "# a rider\n\n" + GOOD + "yB = 2.8e-8\nmood = 1.0\n")
     assert riders.load(f) == riders.load(_write(tmp_path, GOOD))
+
+
+def test_parsed_text_equals_the_loaded_file():
+    for name in riders.names():
+        text = riders.path(name).read_text()
+        assert riders.parse(text, name, uncertainties=True) == \
+            riders.load(name, uncertainties=True)
 
 
 def test_names_errors():
