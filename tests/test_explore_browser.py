@@ -134,3 +134,66 @@ def test_a_person_explores_a_design(server, browser, tmp_path):  # noqa: F811
     others = [u for u in urls if u.startswith(("http:", "https:", "ws:", "wss:", "ftp:"))
               and not u.startswith(origin + "/")]
     assert others == []
+
+
+def _select(driver, element_id, value):
+    from selenium.webdriver.support.ui import Select
+    Select(driver.find_element(By.ID, element_id)).select_by_value(value)
+
+
+def test_a_person_adds_a_rider_and_solves_the_lane_change(server, browser, tmp_path):  # noqa: F811
+    from bikegen import riders
+    host, port = server
+    origin = f"http://{host}:{port}"
+    browser.get(f"{origin}/?bike=browser")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        alone = [x for x in whipple.boundaries(bicycles.load("browser"))["weave"] if x == x]
+        ridden = riders.bicycle_with_rider("browser", "jason-browser")
+        want = [x for x in whipple.boundaries(ridden)["weave"] if x == x]
+    _wait(browser, lambda d: _weave_shown(d) == alone, "the Browser's weave speed")
+
+    # a shipped rider: the weave speed of the bicycle with its rider, the rider in the link
+    _select(browser, "rider", "jason-browser")
+    _wait(browser, lambda d: _weave_shown(d) == want, "the weave speed with Jason on board")
+    assert "rider=jason-browser" in browser.current_url
+    browser.get(browser.current_url)
+    _wait(browser, lambda d: _weave_shown(d) == want, "the rider after reloading the link")
+    assert browser.find_element(By.ID, "rider").get_attribute("value") == "jason-browser"
+
+    # the benchmark bicycle already has a rider: the riders module's message, inline
+    with pytest.raises(ValueError) as exc:
+        riders.bicycle_with_rider("benchmark", "jason-browser")
+    _select(browser, "bike", "benchmark")
+    _wait(browser, lambda d: d.find_element(By.ID, "rider-message").text == str(exc.value),
+          "the refusal of a second rider")
+    _select(browser, "bike", "browser")
+    _wait(browser, lambda d: _weave_shown(d) == want, "the rider back on the Browser")
+
+    # an uploaded rider file with a mistake: the message with the file and line
+    bad = tmp_path / "MineBenchmark.txt"
+    bad.write_text(riders.path("jason-rigid").read_text().replace("mB = ", "mB = lots", 1))
+    with pytest.raises(ValueError) as exc:
+        riders.load(bad)
+    browser.find_element(By.ID, "rider-upload").send_keys(str(bad))
+    _wait(browser, lambda d: d.find_element(By.ID, "rider-message").text == str(exc.value)
+          .replace(str(bad), bad.name), "the uploaded rider file's message")
+    assert _weave_shown(browser) == want                  # the rider shown stays
+
+    # the lane change of the design shown: "solving", then IPOPT's result
+    optimal = pytest.importorskip("bikegen.optimal")
+    pytest.importorskip("casadi")
+    browser.find_element(By.ID, "lane-solve").click()
+    _wait(browser, lambda d: "solving" in d.find_element(By.ID, "lane-message").text
+          or d.find_element(By.ID, "summary-lane").get_attribute("data-result"), "solving")
+    _wait(browser, lambda d: d.find_element(By.ID, "summary-lane").get_attribute("data-result"),
+          "the lane change solved", timeout=120)
+    shown = json.loads(browser.find_element(By.ID, "summary-lane").get_attribute("data-result"))
+    r = optimal.lane_change(ridden)
+    assert shown == {"cost": r.cost, "iterations": r.iterations, "status": r.status,
+                     "success": r.success}
+    assert browser.find_element(By.ID, "lane-message").text == ""
+    time.sleep(0.5)
+    shot = pathlib.Path(os.environ.get("BIKEGEN_SCREENSHOT_LANE") or tmp_path / "lane.png")
+    browser.execute_script("document.getElementById('card-lane').scrollIntoView()")
+    assert browser.save_screenshot(str(shot)) and shot.stat().st_size > 10_000

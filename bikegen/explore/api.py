@@ -4,9 +4,16 @@ is computed by bikegen's public API (``bikegen.models()``, ``bikegen.model(...)`
 sensitivity facade, ``bikegen.bicycles``, ``bikegen.modes``); no web framework is imported
 here, so the numbers the page shows are the numbers these functions return.
 
+A request may carry a rider (``"rider"``: the seven parameters of :data:`bikegen.riders.
+PARAMETERS`, from :func:`rider` or :func:`rider_upload`) for a model with the Whipple
+bicycle's parameters: every figure is then of the bicycle with the rider fixed to its rear
+frame (``bikegen.riders.with_rider``), the stability map over the bicycle's own parameters.
+
 Errors: :class:`RequestError` for a malformed request (HTTP 400), :class:`ParameterError` for
 parameters the Python API refuses, carrying the API's own message (HTTP 422),
-:class:`UnknownModel` (HTTP 404). A bicycle that falls or has no stable speed is a result.
+:class:`UnknownModel` (HTTP 404), :class:`Unavailable` for an analysis whose optional
+dependency is not installed (HTTP 501, the message says how to install it). A bicycle that
+falls, has no stable speed or whose lane change the optimizer cannot solve is a result.
 """
 
 import base64
@@ -20,13 +27,15 @@ import numpy as np
 
 import bikegen
 from bikegen import bicycles, modes, params
+from bikegen import riders as _riders
 from bikegen.nonlinear import FALL_LIMITS
 
 from . import geometry
 
 #: Sizes a request may ask for (larger ones are refused with a 400 naming the limit).
 LIMITS = {"speeds": 20001, "map_axis": 500, "duration": 60.0, "upload_bytes": 64 * 1024,
-          "body_bytes": 256 * 1024}
+          "body_bytes": 256 * 1024, "lane_nodes": 400, "lane_duration": 20.0,
+          "lane_max_iter": 3000, "lane_queue": 4}
 #: Samples per second of the nonlinear release's output.
 RELEASE_RATE = 100
 #: Default stability-map axes when the model has both parameters (trail and steer axis tilt,
@@ -41,16 +50,23 @@ class RequestError(ValueError):
 
 class ParameterError(ValueError):
     """Parameters that bikegen refuses; the message is the Python API's, ``names`` the
-    parameters it names."""
+    parameters it names, ``field`` the part of the request they are in ('parameters' of the
+    bicycle, or 'rider')."""
     status = 422
 
-    def __init__(self, message, names=()):
+    def __init__(self, message, names=(), field="parameters"):
         super().__init__(message)
         self.names = list(names)
+        self.field = field
 
 
 class UnknownModel(LookupError):
     status = 404
+
+
+class Unavailable(RuntimeError):
+    """An analysis whose optional dependency is not installed (the message says how)."""
+    status = 501
 
 
 # -- arrays ------------------------------------------------------------------------------------
@@ -193,13 +209,18 @@ def model_info(name):
         "map_n": 200 if m.closed_form else 40,
         "figures": {"sensitivity": _sensitivity(name) is not None,
                     "release": _nonlinear(name) is not None,
-                    "geometry": geometry.supported(m.names)},
+                    "geometry": geometry.supported(m.names),
+                    "lane": _has_optimal(name)},
+        "riders": list(_riders.names()) if takes_riders(name) else [],
     }
 
 
 def catalogue():
-    """{"models": [model_info of each linear model of the registry]}."""
-    return {"models": [model_info(name) for name in linear_models()]}
+    """{"models": [model_info of each linear model of the registry], "optimal": whether the
+    lane change can be solved here, and if not the message saying how to install it}."""
+    missing = optimal_missing()
+    return {"models": [model_info(name) for name in linear_models()],
+            "optimal": {"available": missing is None, "message": missing}}
 
 
 @functools.lru_cache(maxsize=None)
@@ -250,12 +271,81 @@ def upload(name, text, filename="upload"):
     m = _linear(name)
     if len(text.encode("utf-8")) > LIMITS["upload_bytes"]:
         raise RequestError(f"upload: larger than {LIMITS['upload_bytes']} bytes")
-    source = re.sub(r"[^\w.\- ]", "_", str(filename))[:100] or "upload"
+    source = _source(filename)
     try:
         values = m.parse_parameters(text, source)
     except ValueError as exc:
         raise ParameterError(str(exc)) from None
     return _with_ranges(name, values)
+
+
+# -- riders ---------------------------------------------------------------------------------
+@functools.lru_cache(maxsize=None)
+def takes_riders(name):
+    """True when model ``name``'s parameters are the Whipple bicycle's (bikegen.riders merges a
+    rider into its rear frame B)."""
+    return set(_linear(name).names) == set(bicycles.load("benchmark"))
+
+
+def rider(name, bike=None):
+    """A shipped rider (one of ``bikegen.riders.names()``): {"name", "parameters", "bicycle"
+    (the bicycle it was measured on)}. With ``bike``, the name of the shipped bicycle it is to
+    ride: a bicycle that already includes a rider is refused as ``riders.bicycle_with_rider``
+    refuses it (ParameterError, field 'rider')."""
+    name = str(name)
+    if name not in _riders.names():
+        raise RequestError(f"unknown rider {name!r}; known: {', '.join(_riders.names())} "
+                           "(or upload a rider file)")
+    if bike:
+        try:
+            _riders.check_without_rider(str(bike))
+        except ValueError as exc:
+            raise ParameterError(str(exc), field="rider") from None
+    return {"name": name, "parameters": _riders.load(name), "bicycle": _riders.bicycle_of(name)}
+
+
+def rider_upload(text, filename="upload"):
+    """A BicycleParameters rider file's text (``<Rider><Bicycle>Benchmark.txt``; in memory,
+    never written to disk) read as ``bikegen.riders.parse`` reads it: {"name", "parameters"};
+    the riders module's message on failure (naming the file and line; field 'rider')."""
+    if len(text.encode("utf-8")) > LIMITS["upload_bytes"]:
+        raise RequestError(f"upload: larger than {LIMITS['upload_bytes']} bytes")
+    source = _source(filename)
+    try:
+        values = _riders.parse(text, source)
+    except ValueError as exc:
+        raise ParameterError(str(exc), field="rider") from None
+    return {"name": source, "parameters": values, "bicycle": None}
+
+
+def _source(filename):
+    """An uploaded file's name as its messages give it (printable, at most 100 characters)."""
+    return re.sub(r"[^\w.\- ]", "_", str(filename))[:100] or "upload"
+
+
+def _rider_of(name, req):
+    """The request's rider validated (bikegen Parameters of riders.PARAMETERS), or None; with
+    ``bike``, the name of the shipped bicycle the parameters are of, refused on one that
+    already includes a rider (``riders.check_without_rider``)."""
+    values = req.get("rider")
+    if values is None:
+        return None
+    if not takes_riders(name):
+        raise RequestError(f"rider: model {name!r} does not take a rider (its parameters are "
+                           "not the Whipple bicycle's)")
+    if not isinstance(values, dict):
+        raise RequestError("rider: expected an object of name: number")
+    for k, v in values.items():
+        if isinstance(v, (list, dict)):
+            raise RequestError(f"rider parameter {k!r}: expected one number")
+    bike = None if req.get("bike") is None else _field(req, "bike", str)
+    try:
+        rider = _riders.rider_parameters(values)
+        if bike is not None:                  # a shipped bicycle by name: one without a rider
+            _riders.check_without_rider(bike)
+    except (ValueError, TypeError) as exc:
+        raise ParameterError(str(exc), field="rider") from None
+    return rider
 
 
 # -- validation ------------------------------------------------------------------------------
@@ -319,12 +409,28 @@ def _grid(req, key, limit, default):
     return np.linspace(lo, hi, n)
 
 
-def _request(req):
+def _parts(req):
+    """(model name, the bicycle's validated parameters, the rider's or None, warnings)."""
     if not isinstance(req, dict):
         raise RequestError("request: expected a JSON object")
     name = _field(req, "model", str, "whipple")
     _linear(name)
     P, warns = design(name, req.get("parameters"))
+    return name, P, _rider_of(name, req), warns
+
+
+def _ridden(name, P, rider, warns):
+    """The design ridden: ``riders.with_rider(P, rider)`` validated as model ``name``'s."""
+    if rider is None:
+        return P, warns
+    combined, more = design(name, _riders.with_rider(P, rider))
+    return combined, warns + [w for w in more if w not in warns]
+
+
+def _request(req):
+    """(model name, the design's validated parameters (with the rider, if any), warnings)."""
+    name, P, rider, warns = _parts(req)
+    P, warns = _ridden(name, P, rider, warns)
     return name, P, warns
 
 
@@ -350,7 +456,8 @@ def stability_map(req):
     """Width (m/s) of the stable speed range in (0, vmax) over a grid of two parameters, as
     ``bikegen map`` draws it (closed-form boundaries of every design); designs the parameter
     rules refuse are NaN. The current design is ``mark``."""
-    name, P, warns = _request(req)
+    name, P, rider, warns = _parts(req)
+    _, warns = _ridden(name, P, rider, warns)
     m = _linear(name)
     axes = model_info(name)["map_axes"]
     xname = _field(req, "x", str, axes[0])
@@ -377,11 +484,18 @@ def stability_map(req):
                                            if {xname, yname} & set(_rule_names(r))])
     width = np.full(X.size, np.nan)
     if ok.any():
-        grid = params.Parameters(m.names, np.ascontiguousarray(table[ok]), (int(ok.sum()),))
+        rows = np.ascontiguousarray(table[ok])
+        if rider is not None:                      # the rider in every design's rear frame
+            cols = [m.names.index(n) for n in _riders.PARAMETERS]
+            merged = _riders.combine({n: rows[:, k] for n, k in zip(_riders.PARAMETERS, cols)},
+                                     {n: rider[n] for n in _riders.PARAMETERS})
+            for n, k in zip(_riders.PARAMETERS, cols):
+                rows[:, k] = merged[n]
+        grid = params.Parameters(m.names, rows, (int(ok.sum()),))
         width[ok] = m.stable_width(m.coefficients(grid), vmax)
     return {"x": xname, "y": yname, "xs": encode(xs), "ys": encode(ys), "vmax": vmax,
             "width": encode(width.reshape(X.shape)), "mark": [base[xname], base[yname]],
-            "refused": int((~ok).sum()), "warnings": warns}
+            "refused": int((~ok).sum()), "rider": rider is not None, "warnings": warns}
 
 
 def sensitivity(req):
@@ -403,12 +517,16 @@ def sensitivity(req):
 
 def side_view(req):
     """The side-view drawing of the design (see :mod:`bikegen.explore.geometry`)."""
-    name, P, warns = _request(req)
+    name, bike_P, rider, warns = _parts(req)
+    P, warns = _ridden(name, bike_P, rider, warns)
     if not geometry.supported(P.names):
         raise RequestError(f"model {name!r}: no side view (its parameters are not the "
                            "benchmark's geometry)")
     meanings = {p["name"]: p["meaning"] for p in _linear(name).spec["parameters"]}
     out = geometry.side_view(P.as_dict(), meanings)
+    # the rider's mass centre, drawn apart (body B's above includes it)
+    out["rider"] = None if rider is None else {
+        "x": float(rider["xB"]), "h": -float(rider["zB"]), "mass": float(rider["mB"])}
     out["warnings"] = warns
     return out
 
@@ -467,6 +585,100 @@ def release_speeds(nl, P, speed, roll_rate):
     return u0
 
 
+# -- the lane change (bikegen.optimal; the optional 'optimal' extra) -------------------------
+@functools.lru_cache(maxsize=None)
+def _has_optimal(name):
+    """True when model ``name`` has the trajectory optimizer's functions (bikegen.optimal)."""
+    nl = _nonlinear(name)
+    return nl is not None and "optimal" in nl.part
+
+
+def optimal_missing():
+    """None when bikegen.optimal can run here, else its message saying how to install CasADi."""
+    from bikegen import optimal
+    try:
+        optimal._casadi()
+    except ImportError as exc:
+        return str(exc)
+    return None
+
+
+#: The lane change's options a request may set (bikegen.optimal.lane_change's keywords;
+#: the published problem, bikegen.optimal.LANE_CHANGE, when none is given) and their kinds.
+LANE_OPTIONS = {"nodes": int, "duration": float, "offset": float, "length": float,
+                "straight": float, "weight": float}
+#: Points of the target path drawn (over the whole length).
+TARGET_POINTS = 401
+
+
+def lane_change(req):
+    """The lane change of Stienstra, Brockie & Moore (2023) (``bikegen.optimal.lane_change``)
+    for the request's design (with its rider), or for the parameter set named by ``set`` (a
+    bicycle of :func:`bikes`, alone): the rear contact's path q1, q2 (m) and its target, roll
+    and steer (rad), the pedal torque Tp and the steer torque T7 (N m) against time (s), the
+    costs, IPOPT's iterations and status. A failed solve is a result (``success`` False).
+    Options: :data:`LANE_OPTIONS` and ``max_iter`` (IPOPT's iteration limit). Unavailable
+    without CasADi. Takes a second or more: the app runs it on a worker thread of its own."""
+    if not isinstance(req, dict):
+        raise RequestError("request: expected a JSON object")
+    name = _field(req, "model", str, "whipple")
+    _linear(name)
+    if not _has_optimal(name):
+        raise RequestError(f"model {name!r} has no lane change (no optimizer functions)")
+    missing = optimal_missing()
+    if missing is not None:
+        raise Unavailable(missing)
+    if req.get("set") is None:
+        label = "this design"
+        name, P, warns = _request(req)
+    else:
+        label = _field(req, "set", str)
+        P, warns = design(name, _bike_values(name, label))
+    kwargs = {}
+    for key, kind in LANE_OPTIONS.items():
+        if req.get(key) is not None:
+            kwargs[key] = _field(req, key, kind)
+    if "nodes" in kwargs and not 3 <= kwargs["nodes"] <= LIMITS["lane_nodes"]:
+        raise RequestError(f"nodes: must be between 3 and {LIMITS['lane_nodes']}, "
+                           f"got {kwargs['nodes']}")
+    if "duration" in kwargs and not 0 < kwargs["duration"] <= LIMITS["lane_duration"]:
+        raise RequestError(f"duration: must be in (0, {LIMITS['lane_duration']:g}] s, "
+                           f"got {kwargs['duration']!r}")
+    options = None
+    if req.get("max_iter") is not None:
+        n = _field(req, "max_iter", int)
+        if not 1 <= n <= LIMITS["lane_max_iter"]:
+            raise RequestError(f"max_iter: must be between 1 and {LIMITS['lane_max_iter']}, "
+                               f"got {n}")
+        options = {"max_iter": n}
+    from bikegen import optimal
+    try:
+        r = optimal.lane_change(P.as_dict(), options=options, model=name, **kwargs)
+    except ValueError as exc:                   # the problem's options (lane_change_problem)
+        raise RequestError(str(exc)) from None
+    sol, lane, m = r.solution, r.problem.lane, r.problem.model
+    q1, q2 = sol.q[:, 0], sol.q[:, 1]
+    path = np.linspace(0.0, lane["length"], TARGET_POINTS)
+    target = functools.partial(optimal.lane_target, offset=lane["offset"],
+                               length=lane["length"], straight=lane["straight"])
+    inputs = list(r.problem.inputs)                    # the free torques: Tp and T7
+    torques = {n: encode(sol.torques[:, sol.torque_names.index(n)]) for n in inputs}
+    return {"for": label, "t": encode(sol.t), "q1": encode(q1), "q2": encode(q2),
+            "target": encode(target(q1)), "target_q1": encode(path),
+            "target_q2": encode(target(path)),
+            "roll": encode(sol.q[:, m.coordinates["roll"]]),
+            "steer": encode(sol.q[:, m.coordinates["steer"]]),
+            "torques": torques,
+            "cost": _finite_or_none(r.cost), "tracking_cost": _finite_or_none(r.tracking_cost),
+            "input_cost": _finite_or_none(r.input_cost),
+            "mean_tracking_error": _finite_or_none(r.mean_tracking_error),
+            "iterations": int(r.iterations), "status": str(r.status), "success": bool(r.success),
+            "build_seconds": r.build_seconds, "solve_seconds": r.solve_seconds,
+            "lane": {k: lane[k] for k in ("offset", "length", "straight", "weight", "nodes",
+                                          "duration", "torque_bound")},
+            "warnings": warns}
+
+
 def parameter_file(req):
     """The design as a BicycleParameters ``<Name>Benchmark.txt`` file's text."""
     name, P, _ = _request(req)
@@ -507,6 +719,11 @@ def csv(kind, result):
     if kind == "release":
         return _csv(["t", "roll", "steer"],
                     [decode(result["t"]), decode(result["roll"]), decode(result["steer"])])
+    if kind == "lane":
+        names = list(result["torques"])
+        return _csv(["t", "q1", "q2", "target_q2", "roll", "steer"] + names,
+                    [decode(result[k]) for k in ("t", "q1", "q2", "target", "roll", "steer")]
+                    + [decode(result["torques"][n]) for n in names])
     if kind == "geometry":
         lines = ["body,x,height,mass"]
         lines += [f"\"{c['body']}\",{c['x']!r},{c['h']!r},{c['mass']!r}"
@@ -517,4 +734,7 @@ def csv(kind, result):
 
 #: The figures: request kind -> function.
 FIGURES = {"eig": eigenvalues, "map": stability_map, "sensitivity": sensitivity,
-           "geometry": side_view, "release": release}
+           "geometry": side_view, "release": release, "lane": lane_change}
+#: The figures that take a second or more: the app runs them one at a time on a worker
+#: thread of their own (at most LIMITS["lane_queue"] waiting), never on the shared pool.
+SLOW_FIGURES = ("lane",)

@@ -8,18 +8,29 @@ host), and a JSON API over :mod:`bikegen.explore.api`.
     GET  /api/models              the linear models of the registry and their parameters
     GET  /api/bike?model=&name=   a named parameter set, with slider ranges
     POST /api/upload?model=&filename=   a parameter file's text as the body (64 KiB at most)
-    POST /api/<figure>            figure = eig, map, sensitivity, geometry, release; a JSON
-                                  object {model, parameters, ...}; {"format": "csv"} for CSV
-    POST /api/file                the parameters as a BicycleParameters file
+    GET  /api/rider?name=&bike=   a shipped rider (refused on a bicycle that has one)
+    POST /api/rider-upload?filename=    a rider file's text as the body (64 KiB at most)
+    POST /api/<figure>            figure = eig, map, sensitivity, geometry, release, lane; a
+                                  JSON object {model, parameters, rider, ...}; {"format":
+                                  "csv"} for CSV
+    POST /api/file                the parameters (with the rider) as a BicycleParameters file
 
-Bad requests get 400, 404, 413 or 422 with {"error": message} (422 also "names", the
-parameters the message names); the computations run in worker threads.
+Bad requests get 400, 404, 413, 422 or 501 with {"error": message} (422 also "names", the
+parameters the message names, and "field", 'parameters' or 'rider'; 501 an analysis whose
+optional dependency is missing, saying how to install it), 503 when too many lane changes
+wait. The computations run in worker threads: the lane change (a second or more) on a thread
+of its own, one solve at a time, so that it never holds up the other figures.
 """
 
+import asyncio
+import collections
+import concurrent.futures
+import contextlib
 import functools
 import json
 import logging
 import pathlib
+import threading
 
 from starlette.applications import Starlette
 from starlette.concurrency import run_in_threadpool
@@ -37,6 +48,49 @@ _log = logging.getLogger("bikegen.explore")
 
 class _TooLarge(Exception):
     pass
+
+
+class _Busy(Exception):
+    pass
+
+
+class SlowWork:
+    """The slow figures (api.SLOW_FIGURES: the lane change): one worker thread of their own,
+    one computation at a time, at most api.LIMITS["lane_queue"] waiting (then _Busy), and the
+    last few results kept (a CSV download after a solve, or a second client asking for the
+    same design, gets the same numbers without solving again)."""
+
+    def __init__(self, keep=8):
+        self.executor = concurrent.futures.ThreadPoolExecutor(1, "bikegen-explore-slow")
+        self.lock = threading.Lock()
+        self.waiting = 0
+        self.results = collections.OrderedDict()
+        self.keep = keep
+
+    async def run(self, kind, req):
+        key = json.dumps([kind, {k: v for k, v in req.items() if k != "format"}],
+                         sort_keys=True)
+        with self.lock:
+            if key in self.results:
+                self.results.move_to_end(key)
+                return self.results[key]
+            if self.waiting >= api.LIMITS["lane_queue"]:
+                raise _Busy()
+            self.waiting += 1
+        try:
+            loop = asyncio.get_running_loop()
+            result = await loop.run_in_executor(self.executor, api.FIGURES[kind], req)
+        finally:
+            with self.lock:
+                self.waiting -= 1
+        with self.lock:
+            self.results[key] = result
+            while len(self.results) > self.keep:
+                self.results.popitem(last=False)
+        return result
+
+    def close(self):
+        self.executor.shutdown(wait=False, cancel_futures=True)
 
 
 @functools.lru_cache(maxsize=None)
@@ -73,9 +127,12 @@ async def _guarded(work):
     except _TooLarge:
         return _error(413, f"request larger than {api.LIMITS['body_bytes']} bytes "
                            f"(uploads: {api.LIMITS['upload_bytes']} bytes)")
+    except _Busy:
+        return _error(503, f"busy: {api.LIMITS['lane_queue']} lane changes are waiting to "
+                           "be solved; try again in a few seconds")
     except api.ParameterError as exc:
-        return _error(422, str(exc), names=exc.names)
-    except (api.RequestError, api.UnknownModel) as exc:
+        return _error(422, str(exc), names=exc.names, field=exc.field)
+    except (api.RequestError, api.UnknownModel, api.Unavailable) as exc:
         return _error(exc.status, exc.args[0] if exc.args else str(exc))
     except Exception:                                   # a bug: logged, answered briefly
         _log.exception("explore: request failed")
@@ -114,6 +171,24 @@ async def upload(request):
     return await _guarded(work)
 
 
+async def rider(request):
+    q = request.query_params
+    return await _guarded(lambda: run_in_threadpool(api.rider, q.get("name", ""),
+                                                    q.get("bike") or None))
+
+
+async def rider_upload(request):
+    async def work():
+        raw = await _body(request, api.LIMITS["upload_bytes"])
+        try:
+            text = raw.decode("utf-8")
+        except UnicodeDecodeError:
+            raise api.RequestError("upload: not a UTF-8 text file") from None
+        return await run_in_threadpool(api.rider_upload, text,
+                                       request.query_params.get("filename", "upload"))
+    return await _guarded(work)
+
+
 async def _json_request(request):
     raw = await _body(request, api.LIMITS["body_bytes"])
     try:
@@ -140,7 +215,10 @@ async def figure(request):
         fmt = req.get("format", "json")
         if fmt not in ("json", "csv"):
             raise api.RequestError(f"format: 'json' or 'csv', got {fmt!r}")
-        result = await run_in_threadpool(api.FIGURES[kind], req)
+        if kind in api.SLOW_FIGURES:
+            result = await request.app.state.slow.run(kind, req)
+        else:
+            result = await run_in_threadpool(api.FIGURES[kind], req)
         if fmt == "csv":
             text = await run_in_threadpool(api.csv, kind, result)
             return _attachment(text, "text/csv", f"{req.get('model', 'whipple')}-{kind}.csv")
@@ -174,10 +252,20 @@ def create_app(host="127.0.0.1"):
         Route("/api/models", models),
         Route("/api/bike", bike),
         Route("/api/upload", upload, methods=["POST"]),
+        Route("/api/rider", rider),
+        Route("/api/rider-upload", rider_upload, methods=["POST"]),
         Route("/api/file", parameter_file, methods=["POST"]),
         Route("/api/{kind}", figure, methods=["POST"]),
         Mount("/static", StaticFiles(directory=STATIC), name="static"),
     ]
-    return Starlette(routes=routes,
+    @contextlib.asynccontextmanager
+    async def lifespan(app):
+        app.state.slow = SlowWork()
+        try:
+            yield
+        finally:
+            app.state.slow.close()
+
+    return Starlette(routes=routes, lifespan=lifespan,
                      middleware=[Middleware(TrustedHostMiddleware,
                                             allowed_hosts=allowed_hosts(host))])

@@ -4,6 +4,7 @@
 "use strict";
 
 const $ = (id) => document.getElementById(id);
+// the figures redrawn on every change; the lane change (a second or more) is solved on demand
 const FIGURES = ["eig", "map", "sensitivity", "geometry", "release"];
 const MODE_COLOURS = { weave: "#1f77b4", capsize: "#d62728", castering: "#2ca02c" };
 const OTHER_COLOURS = ["#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"];
@@ -17,7 +18,10 @@ const view = {
   map: { x: null, y: null, xlo: null, xhi: null, ylo: null, yhi: null, n: 200, vmax: 10 },
   by: "max",
   rel: { speed: 5, roll_rate: 0.5, duration: 5 },
+  rider: null,              // null, or { name, parameters, file: true for an uploaded file }
+  lane: { set: "" },        // "" (this design) or the name of a parameter set
 };
+let laneRequest = null;     // the request of the lane change shown
 let catalogue = null;
 let info = null;
 let lastData = {};          // figure kind -> its last JSON result
@@ -66,7 +70,7 @@ async function call(method, url, body, contentType = "application/json") {
   const ms = performance.now() - t0;
   const type = res.headers.get("Content-Type") || "";
   const data = type.includes("json") ? await res.json() : await res.text();
-  return { ok: res.ok, status: res.status, data, ms };
+  return { ok: res.ok, status: res.status, data, ms, headers: res.headers.get("Content-Disposition") };
 }
 
 function paramMeta(name) { return info.parameters.find((p) => p.name === name); }
@@ -78,6 +82,12 @@ function axisTitle(name) {
 
 function request(kind, extra = {}) {
   const body = { model: view.model, parameters: view.params, ...extra };
+  if (view.rider) {
+    body.rider = view.rider.parameters;
+    // a shipped bicycle by name: the server refuses a rider on one that already has one
+    if (view.bike !== "upload") body.bike = view.bike;
+  }
+  if (kind === "lane" && view.lane.set) body.set = view.lane.set;
   if (kind === "eig") body.speeds = [view.eig.lo, view.eig.hi, view.eig.n];
   if (kind === "map") {
     Object.assign(body, { x: view.map.x, y: view.map.y, xs: [view.map.xlo, view.map.xhi, view.map.n],
@@ -109,6 +119,11 @@ function available(kind) {
   return Boolean(info.figures[kind]);
 }
 
+function showRiderMessage(text) {
+  $("rider-message").textContent = text || "";
+  $("rider-message").className = "message" + (text ? " error" : "");
+}
+
 function showFigureMessage(kind, text) { $(`summary-${kind}`).textContent = text; }
 
 // ---- messages and validation ------------------------------------------------------------------
@@ -129,6 +144,13 @@ function markInvalid(names, text) {
 
 function handleVerdict(res) {
   // the eigenvalue request is the one whose verdict on the parameters the page shows
+  if (res.status === 422 && res.data.field === "rider") {
+    markInvalid([], "");
+    showMessage("", "");
+    showRiderMessage(res.data.error);
+    return false;
+  }
+  showRiderMessage("");
   if (res.status === 422) {
     markInvalid(res.data.names || [], res.data.error);
     showMessage(res.data.error, "error");
@@ -273,6 +295,10 @@ function drawGeometry(d) {
                 line: { color: "#1f4e79", width: 1 } },
       customdata: mc.map((c) => c.mass), name: "mass centres",
       hovertemplate: "%{text}: %{customdata:.3g} kg at x %{x:.3f} m, height %{y:.3f} m<extra></extra>" },
+    ...(d.rider ? [{ type: "scatter", mode: "markers+text", x: [d.rider.x], y: [d.rider.h], name: "rider",
+      text: ["rider (in B)"], textposition: "bottom center", textfont: { size: 10, color: "#8c564b" },
+      marker: { symbol: "circle-open", size: 14, line: { color: "#8c564b", width: 2 } },
+      hovertemplate: `rider ${fmt(d.rider.mass)} kg at x %{x:.3f} m, height %{y:.3f} m (included in B)<extra></extra>` }] : []),
     { type: "scatter", mode: "markers", x: [d.total.x], y: [d.total.h], name: "whole bicycle",
       marker: { symbol: "circle-x", size: 14, color: "#fff", line: { color: "#000", width: 2 } },
       hovertemplate: `whole bicycle ${fmt(d.total.mass)} kg at x %{x:.3f} m, height %{y:.3f} m<extra></extra>` },
@@ -285,7 +311,8 @@ function drawGeometry(d) {
                    yaxis: { title: { text: "height (m)" }, range: [-0.15, top], scaleanchor: "x" } };
   Plotly.react("plot-geometry", traces, layout, PLOT_CONFIG);
   $("summary-geometry").textContent = `fork offset ${fmt(d.offset)} m; mass centre of the whole bicycle `
-    + `${fmt(d.total.mass)} kg at x ${fmt(d.total.x)} m, height ${fmt(d.total.h)} m`;
+    + `${fmt(d.total.mass)} kg at x ${fmt(d.total.x)} m, height ${fmt(d.total.h)} m`
+    + (d.rider ? `; the rear frame B includes the rider (${fmt(d.rider.mass)} kg)` : "");
 }
 
 function drawRelease(d) {
@@ -304,6 +331,109 @@ function drawRelease(d) {
     + (d.fell ? `falls at t = ${fmt(d.fall_time)} s` : `upright after ${fmt(d.duration)} s`)
     + (d.note && !d.fell ? ` (${d.note})` : "");
   drawRear(0);
+}
+
+// ---- the lane change ----------------------------------------------------------------------------
+function laneAvailable() { return available("lane") && catalogue.optimal.available; }
+
+function syncLane() {
+  const sel = $("lane-set");
+  sel.textContent = "";
+  sel.add(new Option("this design", ""));
+  for (const b of info.bikes) sel.add(new Option(`${b} (as shipped)`, b));
+  sel.value = info.bikes.includes(view.lane.set) ? view.lane.set : "";
+  const card = $("card-lane");
+  card.classList.toggle("unavailable", !available("lane"));
+  $("lane-solve").disabled = !laneAvailable();
+  if (!available("lane")) showFigureMessage("lane", `not available for the model ${view.model}`);
+  else if (!catalogue.optimal.available) {
+    $("lane-message").textContent = catalogue.optimal.message;
+    $("lane-message").className = "message warning";
+  }
+}
+
+let laneTimer = null;
+async function solveLane() {
+  if (!laneAvailable()) return;
+  const body = request("lane");
+  const btn = $("lane-solve");
+  btn.disabled = true;
+  const msg = $("lane-message");
+  const t0 = performance.now();
+  const tick = () => {
+    msg.textContent = `solving with IPOPT (about a second or more) … ${((performance.now() - t0) / 1000).toFixed(1)} s`;
+  };
+  msg.className = "message solving";
+  tick();
+  laneTimer = setInterval(tick, 100);
+  $("card-lane").classList.add("solving");
+  try {
+    const res = await call("POST", "/api/lane", body);
+    if (!res.ok) {
+      msg.textContent = res.data.error || String(res.data);
+      msg.className = "message error";
+      return;
+    }
+    laneRequest = body;
+    lastData.lane = res.data;
+    msg.textContent = "";
+    msg.className = "message";
+    drawLane(res.data, (performance.now() - t0) / 1000);
+  } finally {
+    clearInterval(laneTimer);
+    btn.disabled = !laneAvailable();
+    $("card-lane").classList.remove("solving");
+  }
+}
+
+function markLaneStale() {
+  // the lane change shown is of an earlier design: said so until it is solved again
+  if (!laneRequest || view.lane.set) return;
+  if (JSON.stringify(request("lane")) !== JSON.stringify(laneRequest)) {
+    $("lane-message").textContent = "the lane change shown is of an earlier design: Solve again for this one";
+    $("lane-message").className = "message warning";
+  } else if ($("lane-message").className.includes("warning")) {
+    $("lane-message").textContent = "";
+    $("lane-message").className = "message";
+  }
+}
+
+function drawLane(d, seconds) {
+  const t = Array.from(decode(d.t));
+  const deg = (a) => Array.from(decode(a), (x) => (x * 180) / Math.PI);
+  const traces = [
+    { x: Array.from(decode(d.target_q1)), y: Array.from(decode(d.target_q2)), name: "target",
+      line: { color: "#000", dash: "dash", width: 1 }, hovertemplate: "target %{y:.4f} m at q1 %{x:.3f} m<extra></extra>" },
+    { x: Array.from(decode(d.q1)), y: Array.from(decode(d.q2)), name: "rear contact",
+      line: { color: "#1f77b4", width: 2 }, hovertemplate: "rear contact q2 %{y:.4f} m at q1 %{x:.3f} m<extra></extra>" },
+    { x: t, y: deg(d.roll), name: "roll", xaxis: "x2", yaxis: "y2", line: { color: "#9467bd" },
+      hovertemplate: "roll %{y:.3f} deg at %{x:.3f} s<extra></extra>" },
+    { x: t, y: deg(d.steer), name: "steer", xaxis: "x2", yaxis: "y2", line: { color: "#ff7f0e" },
+      hovertemplate: "steer %{y:.3f} deg at %{x:.3f} s<extra></extra>" },
+  ];
+  const colours = { Tp: "#2ca02c", T7: "#d62728" };
+  const labels = { Tp: "pedal torque Tp", T7: "steer torque T7" };
+  for (const n of Object.keys(d.torques)) {
+    traces.push({ x: t, y: Array.from(decode(d.torques[n])), name: labels[n] || n, xaxis: "x3", yaxis: "y3",
+                  line: { color: colours[n] || "#555" }, hovertemplate: `${n} %{y:.4g} N m at %{x:.3f} s<extra></extra>` });
+  }
+  const layout = {
+    margin: { l: 60, r: 10, t: 10, b: 45 }, legend: { orientation: "h", y: -0.16 },
+    grid: { rows: 2, columns: 2, pattern: "independent" },
+    xaxis: { title: { text: "longitudinal position q1 (m)" }, domain: [0, 1], anchor: "y" },
+    yaxis: { title: { text: "lateral position q2 (m)" }, domain: [0.64, 1] },
+    xaxis2: { title: { text: "time (s)" }, domain: [0, 0.47], anchor: "y2" },
+    yaxis2: { title: { text: "angle (deg)" }, domain: [0, 0.4] },
+    xaxis3: { title: { text: "time (s)" }, domain: [0.55, 1], anchor: "y3" },
+    yaxis3: { title: { text: "torque (N m)" }, domain: [0, 0.4] },
+  };
+  Plotly.react("plot-lane", traces, layout, PLOT_CONFIG);
+  const verdict = d.success ? "solved" : "not solved";
+  $("summary-lane").textContent = `${d.for}: ${verdict} (IPOPT: ${d.status}, ${d.iterations} iterations, `
+    + `${fmt(d.solve_seconds, 3)} s solving, ${fmt(seconds, 3)} s round trip); cost ${fmt(d.cost, 5)}, `
+    + `tracking cost ${fmt(d.tracking_cost, 5)} m² s, input cost ${fmt(d.input_cost, 5)} N² m² s, `
+    + `mean tracking error ${fmt(d.mean_tracking_error, 4)} m`;
+  $("summary-lane").dataset.result = JSON.stringify({ cost: d.cost, iterations: d.iterations, status: d.status, success: d.success });
 }
 
 // the rear view: the bicycle seen from behind, leaning by the roll angle, the handlebar turned
@@ -427,6 +557,46 @@ function resetMapRange(axis) {
   view.map[axis + "hi"] = hi;
 }
 
+// ---- the rider -----------------------------------------------------------------------------------
+function syncRider() {
+  const box = $("rider-box");
+  box.style.display = info.riders.length ? "" : "none";
+  const sel = $("rider");
+  sel.textContent = "";
+  sel.add(new Option("none", ""));
+  for (const r of info.riders) sel.add(new Option(r, r));
+  if (view.rider && view.rider.file) sel.add(new Option(`uploaded: ${view.rider.name}`, "upload"));
+  if (!info.riders.length) view.rider = null;
+  sel.value = view.rider ? (view.rider.file ? "upload" : view.rider.name) : "";
+  const r = view.rider;
+  $("rider-summary").textContent = r
+    ? `${r.name}: ${fmt(r.parameters.mB)} kg, mass centre x ${fmt(r.parameters.xB)} m, z ${fmt(r.parameters.zB)} m; `
+      + "every figure is of the bicycle with this rider in its rear frame B (the map over the bicycle's own parameters)"
+    : "";
+}
+
+async function pickRider(name) {
+  showRiderMessage("");
+  if (!name) { view.rider = null; syncRider(); changed(); return; }
+  const bike = view.bike === "upload" ? "" : view.bike;
+  const res = await call("GET", `/api/rider?name=${encodeURIComponent(name)}&bike=${encodeURIComponent(bike)}`);
+  if (!res.ok) { showRiderMessage(res.data.error); syncRider(); return; }
+  view.rider = { name: res.data.name, parameters: res.data.parameters, file: false };
+  syncRider();
+  changed();
+}
+
+async function uploadRider(file) {
+  const text = await file.text();
+  const res = await call("POST", `/api/rider-upload?filename=${encodeURIComponent(file.name)}`, text, "text/plain");
+  $("rider-upload").value = "";
+  if (!res.ok) { showRiderMessage(res.data.error); return; }
+  showRiderMessage("");
+  view.rider = { name: res.data.name, parameters: res.data.parameters, file: true };
+  syncRider();
+  changed();
+}
+
 function syncOptions() {
   $("eig-lo").value = view.eig.lo; $("eig-hi").value = view.eig.hi; $("eig-n").value = view.eig.n;
   $("map-x").value = view.map.x; $("map-y").value = view.map.y;
@@ -473,6 +643,12 @@ function stateQuery() {
   q.set("map", [m.x, m.xlo, m.xhi, m.y, m.ylo, m.yhi, m.n, m.vmax].join(","));
   q.set("by", view.by);
   q.set("release", [view.rel.speed, view.rel.roll_rate, view.rel.duration].join(","));
+  if (view.rider && view.rider.file) {
+    q.set("rider", "upload");
+    q.set("rider-file", view.rider.name);
+    for (const [k, v] of Object.entries(view.rider.parameters)) q.set(`r.${k}`, String(v));
+  } else if (view.rider) q.set("rider", view.rider.name);
+  if (view.lane.set) q.set("lane", view.lane.set);
   return q;
 }
 
@@ -496,6 +672,25 @@ function readState(q) {
     const s = q.get(`p.${p.name}`);
     if (s !== null) view.params[p.name] = isFinite(Number(s)) && s.trim() !== "" ? Number(s) : s;
   }
+  view.lane.set = q.get("lane") || "";
+}
+
+async function readRider(q) {
+  // the rider of the address: a shipped one by name, an uploaded one whole (r.<name> values)
+  const name = q.get("rider");
+  view.rider = null;
+  if (!name || !info.riders.length) return;
+  if (name === "upload") {
+    const parameters = {};
+    for (const [k, v] of q.entries()) {
+      if (k.startsWith("r.")) parameters[k.slice(2)] = v.trim() !== "" && isFinite(Number(v)) ? Number(v) : v;
+    }
+    view.rider = { name: q.get("rider-file") || "uploaded rider", parameters, file: true };
+    return;
+  }
+  const res = await call("GET", `/api/rider?name=${encodeURIComponent(name)}`);
+  if (res.ok) view.rider = { name: res.data.name, parameters: res.data.parameters, file: false };
+  else showRiderMessage(res.data.error);
 }
 
 // ---- loading models and bicycles -----------------------------------------------------------------
@@ -532,9 +727,12 @@ async function loadModel(name, q) {
   resetMapRange("x");
   resetMapRange("y");
   if (q) readState(q);
+  if (q) await readRider(q);
   fillMapAxes();
   buildControls();
   syncOptions();
+  syncRider();
+  syncLane();
 }
 
 async function loadBike(name) {
@@ -573,6 +771,7 @@ async function uploadFile(file) {
 function changed() {
   saveState();
   redrawAll();
+  markLaneStale();
 }
 
 // ---- downloads --------------------------------------------------------------------------------
@@ -585,17 +784,24 @@ function saveBlob(text, type, filename) {
 }
 
 async function downloadCsv(kind) {
-  const res = await call("POST", `/api/${kind}`, request(kind, { format: "csv" }));
+  // the lane change's CSV is of the solve shown (the server keeps its result)
+  const body = kind === "lane" ? (laneRequest ? { ...laneRequest, format: "csv" } : null) : request(kind, { format: "csv" });
+  if (!body) { showFigureMessage(kind, "solve the lane change first"); return; }
+  const res = await call("POST", `/api/${kind}`, body);
   if (!res.ok) { showFigureMessage(kind, res.data.error || String(res.data)); return; }
   saveBlob(res.data, "text/csv", `${view.model}-${view.bike}-${kind}.csv`);
 }
 
 async function downloadParameters() {
-  const name = view.bike === "upload" ? (view.uploadName || "uploaded").replace(/Benchmark\.txt$|\.txt$/i, "") : view.bike;
-  const res = await call("POST", "/api/file", { model: view.model, parameters: view.params, name });
+  // the design as shown: with a rider, the bicycle and rider combined (the server merges them)
+  const strip = (s) => s.replace(/Benchmark\.txt$|\.txt$/i, "");
+  let name = view.bike === "upload" ? strip(view.uploadName || "uploaded") : view.bike;
+  if (view.rider) name += "-with-" + strip(view.rider.name);
+  const body = request("file", { name });
+  const res = await call("POST", "/api/file", body);
   if (!res.ok) { showMessage(res.data.error, "error"); return; }
-  const filename = name.charAt(0).toUpperCase() + name.slice(1).replace(/[^A-Za-z0-9]/g, "") + "Benchmark.txt";
-  saveBlob(res.data, "text/plain", filename);
+  const disposition = /filename="([^"]+)"/.exec(res.headers || "");
+  saveBlob(res.data, "text/plain", disposition ? disposition[1] : "ExploredBenchmark.txt");
 }
 
 // ---- start ------------------------------------------------------------------------------------
@@ -642,6 +848,10 @@ async function start() {
   numberInput("rel-rate", (x) => { view.rel.roll_rate = x; }, ["release"]);
   numberInput("rel-duration", (x) => { view.rel.duration = x; }, ["release"]);
   $("rel-play").addEventListener("click", playRear);
+  $("rider").addEventListener("change", () => { if ($("rider").value !== "upload") pickRider($("rider").value); });
+  $("rider-upload").addEventListener("change", () => { const f = $("rider-upload").files[0]; if (f) uploadRider(f); });
+  $("lane-set").addEventListener("change", () => { view.lane.set = $("lane-set").value; saveState(); markLaneStale(); });
+  $("lane-solve").addEventListener("click", solveLane);
   saveState();
   redrawAll();
 }
