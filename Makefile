@@ -61,7 +61,8 @@ test-py: lib
 	$(PY) -m pytest -q -n auto --dist loadgroup -m "not browser"
 
 # the explorer in headless Chromium (Debian's chromium and chromium-driver must be installed:
-# apt-get install chromium chromium-driver); not part of make test
+# apt-get install chromium chromium-driver); not part of make test (.ci/run runs it after it,
+# with BIKEGEN_REQUIRE_BROWSER=1: a missing browser fails instead of skipping)
 BROWSER_STAMP := $(VENV)/.bikegen-browser-installed
 $(BROWSER_STAMP): $(STAMP)
 	$(PY) -m pip install -q -e '.[explore,browser]'

@@ -5,8 +5,10 @@ Python API's message beside its field, and a screenshot is saved.
 
 Needs Debian's chromium and chromium-driver (/usr/bin/chromium, /usr/bin/chromedriver) and the
 selenium package: `make test-browser` installs selenium and runs this file; without them every
-test here is skipped (so `make test` does not depend on a browser). With BIKEGEN_SCREENSHOT=PATH
-the screenshot is written to PATH (the README's picture is made so)."""
+test here is skipped (so `make test` does not depend on a browser), unless
+BIKEGEN_REQUIRE_BROWSER=1 (as in CI, .ci/run), where a missing browser is a failure. With
+BIKEGEN_SCREENSHOT=PATH the screenshot is written to PATH (the README's picture is made so),
+with BIKEGEN_SCREENSHOT_LANE=PATH the one of the lane change."""
 
 import json
 import os
@@ -19,9 +21,16 @@ import pytest
 
 CHROMEDRIVER = shutil.which("chromedriver") or "/usr/bin/chromedriver"
 CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
+REQUIRED = os.environ.get("BIKEGEN_REQUIRE_BROWSER") == "1"
 if not (os.path.exists(CHROMEDRIVER) and os.path.exists(CHROMIUM)):
+    if REQUIRED:
+        raise RuntimeError(f"BIKEGEN_REQUIRE_BROWSER=1 but {CHROMIUM} or {CHROMEDRIVER} is "
+                           "missing: apt-get install chromium chromium-driver")
     pytest.skip("needs Debian's chromium and chromium-driver", allow_module_level=True)
-webdriver = pytest.importorskip("selenium.webdriver")
+if REQUIRED:
+    import selenium.webdriver as webdriver  # noqa: E402  (an ImportError fails the run)
+else:
+    webdriver = pytest.importorskip("selenium.webdriver")
 pytest.importorskip("starlette")
 
 from selenium.webdriver.common.by import By  # noqa: E402
@@ -161,6 +170,32 @@ def test_a_person_adds_a_rider_and_solves_the_lane_change(server, browser, tmp_p
     _wait(browser, lambda d: _weave_shown(d) == want, "the rider after reloading the link")
     assert browser.find_element(By.ID, "rider").get_attribute("value") == "jason-browser"
 
+    # the lane change of the design shown: "solving", then IPOPT's result (without CasADi,
+    # the panel says how to install it)
+    from bikegen.explore import api
+    missing = api.optimal_missing()
+    if missing is not None:
+        _wait(browser, lambda d: d.find_element(By.ID, "lane-message").text == missing,
+              "the install message")
+        assert not browser.find_element(By.ID, "lane-solve").is_enabled()
+    else:
+        from bikegen import optimal
+        browser.find_element(By.ID, "lane-solve").click()
+        _wait(browser, lambda d: "solving" in d.find_element(By.ID, "lane-message").text
+              or d.find_element(By.ID, "summary-lane").get_attribute("data-result"), "solving")
+        _wait(browser, lambda d: d.find_element(By.ID, "summary-lane").get_attribute(
+            "data-result"), "the lane change solved", timeout=120)
+        shown = json.loads(browser.find_element(By.ID, "summary-lane").get_attribute(
+            "data-result"))
+        r = optimal.lane_change(ridden)
+        assert shown == {"cost": r.cost, "iterations": r.iterations, "status": r.status,
+                         "success": r.success}
+        assert browser.find_element(By.ID, "lane-message").text == ""
+        time.sleep(0.5)
+        shot = pathlib.Path(os.environ.get("BIKEGEN_SCREENSHOT_LANE") or tmp_path / "lane.png")
+        browser.execute_script("document.getElementById('card-lane').scrollIntoView()")
+        assert browser.save_screenshot(str(shot)) and shot.stat().st_size > 10_000
+
     # the benchmark bicycle already has a rider: the riders module's message, inline
     with pytest.raises(ValueError) as exc:
         riders.bicycle_with_rider("benchmark", "jason-browser")
@@ -179,21 +214,3 @@ def test_a_person_adds_a_rider_and_solves_the_lane_change(server, browser, tmp_p
     _wait(browser, lambda d: d.find_element(By.ID, "rider-message").text == str(exc.value)
           .replace(str(bad), bad.name), "the uploaded rider file's message")
     assert _weave_shown(browser) == want                  # the rider shown stays
-
-    # the lane change of the design shown: "solving", then IPOPT's result
-    optimal = pytest.importorskip("bikegen.optimal")
-    pytest.importorskip("casadi")
-    browser.find_element(By.ID, "lane-solve").click()
-    _wait(browser, lambda d: "solving" in d.find_element(By.ID, "lane-message").text
-          or d.find_element(By.ID, "summary-lane").get_attribute("data-result"), "solving")
-    _wait(browser, lambda d: d.find_element(By.ID, "summary-lane").get_attribute("data-result"),
-          "the lane change solved", timeout=120)
-    shown = json.loads(browser.find_element(By.ID, "summary-lane").get_attribute("data-result"))
-    r = optimal.lane_change(ridden)
-    assert shown == {"cost": r.cost, "iterations": r.iterations, "status": r.status,
-                     "success": r.success}
-    assert browser.find_element(By.ID, "lane-message").text == ""
-    time.sleep(0.5)
-    shot = pathlib.Path(os.environ.get("BIKEGEN_SCREENSHOT_LANE") or tmp_path / "lane.png")
-    browser.execute_script("document.getElementById('card-lane').scrollIntoView()")
-    assert browser.save_screenshot(str(shot)) and shot.stat().st_size > 10_000
