@@ -10,6 +10,12 @@ the explorer served by its own command in another process. Numbers only.
   page sends on a move (eigenvalues 1000 speeds, 200 x 200 map, sensitivities, side view, a
   5 s nonlinear release); every eigenvalue answer is checked equal to whipple.eigenvalues bit
   for bit; goal: none above 1 s (the slowest request is judged).
+- The same 20 clients sending the whole page while another client keeps the lane change
+  solving (the published problem, a new design each time, so that no kept result answers it;
+  needs CasADi): the solves run on the explorer's own worker thread; the same goal.
+- The lane change's round trip (the published problem, Browser, a new design each time).
+
+Run alone: ``python bench/explore.py [--quick]`` (``make bench`` runs it with the rest).
 """
 
 import base64
@@ -141,9 +147,50 @@ def _run(table, quick, addr, whipple, modes):
     # then sending every request of the page
     for label, scope in (("the eigenvalue plot", 1), ("the whole page (5 requests)", 5)):
         _concurrent(table, group, addr, base, speeds, whipple, modes, label, scope, quick)
+    try:
+        import casadi  # noqa: F401
+    except ImportError:
+        table.note("explorer: lane change not measured (pip install '.[optimal]')")
+        return
+    from bikegen import bicycles
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        browser = bicycles.load("browser")
+    lane = Client(addr)
+    lane.post("/api/lane", {"parameters": browser})         # warm up (loads the kernels)
+    times, iterations = [], []
+    for k in range(2 if quick else 5):
+        dt, status, data = lane.post("/api/lane", {"parameters": dict(
+            browser, c=browser["c"] + 1e-4 * (k + 1))})
+        if status != 200 or not data["success"]:
+            raise RuntimeError(f"/api/lane: HTTP {status} {data.get('status')}")
+        times.append(dt)
+        iterations.append(data["iterations"])
+    lane.close()
+    table.add(group, "lane change (published problem, Browser), round trip", "per request",
+              _stats(times), 1, ref=0)
+    table.note(f"explorer, lane change: IPOPT iterations {min(iterations)}-{max(iterations)}")
+    _concurrent(table, group, addr, base, speeds, whipple, modes,
+                "the whole page (5 requests) while lane changes are solved", 5, quick,
+                solving=browser)
 
 
-def _concurrent(table, group, addr, base, speeds, whipple, modes, label, scope, quick):
+def _solver(addr, p, stop, out):
+    """Keeps the lane change solving until ``stop``: a new design each time."""
+    c = Client(addr)
+    k = 0
+    try:
+        while not stop.is_set():
+            k += 1
+            dt, status, data = c.post("/api/lane", {"parameters": dict(p, c=p["c"] - 1e-4 * k)})
+            out.append((dt, status, data.get("success")))
+    finally:
+        c.close()
+
+
+def _concurrent(table, group, addr, base, speeds, whipple, modes, label, scope, quick,
+                solving=None):
     clients, moves = 20, (3 if quick else 10) if scope == 1 else (2 if quick else 5)
     latencies, wrong, failures = [], [], []
     lock = threading.Lock()
@@ -170,12 +217,21 @@ def _concurrent(table, group, addr, base, speeds, whipple, modes, label, scope, 
             c.close()
 
     threads = [threading.Thread(target=person, args=(k,)) for k in range(clients)]
+    stop, solves = threading.Event(), []
+    solver = None
+    if solving is not None:
+        solver = threading.Thread(target=_solver, args=(addr, solving, stop, solves))
+        solver.start()
+        time.sleep(0.2)                                    # the first solve under way
     t0 = time.perf_counter()
     for t in threads:
         t.start()
     for t in threads:
         t.join()
     wall = time.perf_counter() - t0
+    if solver is not None:
+        stop.set()
+        solver.join()
     total = clients * moves * scope
     table.add(group, f"{clients} concurrent clients moving a slider: {label}", "per request",
               _stats(latencies), 1, ref=0, goal=("max-time", 1.0))
@@ -183,4 +239,25 @@ def _concurrent(table, group, addr, base, speeds, whipple, modes, label, scope, 
                f"requests in {wall:.2f} s; answered {len(latencies)}, wrong or refused "
                f"{len(wrong)}, failed {len(failures)}"
                + (f" ({failures[0]})" if failures else "")
-               + "; eigenvalue answers checked equal to whipple.eigenvalues bit for bit")
+               + "; eigenvalue answers checked equal to whipple.eigenvalues bit for bit"
+               + ("" if solving is None else
+                  f"; meanwhile {len(solves)} lane changes answered (each "
+                  f"{min(s[0] for s in solves):.2f}-{max(s[0] for s in solves):.2f} s, "
+                  f"{sum(1 for s in solves if s[1] == 200 and s[2])} solved)"))
+
+
+def main(argv=None):
+    import argparse
+    sys.path.insert(0, ROOT)
+    from bench.run import Table
+    ap = argparse.ArgumentParser(description="the explorer's goals alone (bench/explore.py)")
+    ap.add_argument("--quick", action="store_true", help="fewer requests (a smoke run)")
+    args = ap.parse_args(argv)
+    table = Table()
+    run(table, args.quick)
+    table.show()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
