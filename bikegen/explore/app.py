@@ -56,7 +56,8 @@ class _Busy(Exception):
 
 class SlowWork:
     """The slow figures (api.SLOW_FIGURES: the lane change): one worker thread of their own,
-    one computation at a time, at most api.LIMITS["lane_queue"] waiting (then _Busy), and the
+    one computation at a time, at most api.LIMITS["lane_queue"] queued, the one running
+    included (then _Busy), and the
     last few results kept (a CSV download after a solve, or a second client asking for the
     same design, gets the same numbers without solving again)."""
 
