@@ -173,8 +173,8 @@ class _Linear:
         self.PARAMETERS = self.runtime.names
         self.units = self.runtime.units
         self.coordinates = self.runtime.coordinates
-        for attr in ("parameters", "boundaries", "eigenvalues", "state_space", "coefficients",
-                     "stable_width"):
+        for attr in ("parameters", "boundaries", "eigenvalues", "modes", "state_space",
+                     "coefficients", "stable_width"):
             setattr(self, attr, getattr(self.runtime, attr))
 
     @property
@@ -270,7 +270,7 @@ def cmd_eig(args):
     p = _bike(args.bike, args)
     speeds = parse_range(args.speeds, "--speeds")
     P = model.parameters(p)
-    eig, names = modes.follow(lambda v: model.eigenvalues(P, v), speeds)
+    eig, names = model.modes(P, speeds)
     vectors = modes.eigenvectors(model.state_space(P, speeds)[0], eig) if args.vectors else None
     if args.csv:
         N, dofs = eig.shape[1], model.coordinates

@@ -13,7 +13,7 @@ def main(argv=None):
     ap.add_argument("--out", default="out", help="folder for the figures (default: out)")
     args = ap.parse_args(argv)
     from bikegen import whipple
-    from . import modes, plots
+    from . import plots
 
     p = whipple.benchmark_parameters()
     b = whipple.boundaries(p)
@@ -24,7 +24,7 @@ def main(argv=None):
     for lo, hi in b["stable"]:
         print(f"  self-stable for {lo:.6f} < v < {hi:.6f} m/s")
     speeds = np.linspace(0, 10, 1001)
-    eig, names = modes.follow(lambda v: whipple.eigenvalues(p, v), speeds)
+    eig, names = whipple.modes(p, speeds)
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     path = out / "benchmark_eigenvalues.png"

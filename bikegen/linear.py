@@ -19,7 +19,7 @@ import math
 
 import numpy as np
 
-from . import _clib, _parallel, spec as _spec
+from . import _clib, _parallel, modes as _modes, spec as _spec
 from . import stability as _stability
 from . import params as _params
 
@@ -40,6 +40,8 @@ class LinearModel(_spec.ModelParameters):
         self.coordinates = tuple(part["coordinates"])
         self.layout = part["stability"]                 # the n-DOF table (bikegen.stability)
         self.boundary_names = dict(part["boundary_names"])
+        # the modes of motion by name (bikegen.modes), from the model's declaration
+        self.declared_modes = _modes.Mode.declared(part)
         self.gravity = part["gravity"]                  # the parameter that is g, or None
         # the canonical matrices in kernel order: M, C1, K0, K2, with C0 (speed-independent
         # damping) after M for a model that has it
@@ -379,6 +381,16 @@ class LinearModel(_spec.ModelParameters):
         B = np.zeros(shape + (2 * n, n))
         B[..., n:, :] = np.broadcast_to(Minv, shape + (n, n))
         return A, B
+
+    def modes(self, p, speeds):
+        """The eigenvalues (m, N) of one design at ``speeds`` (m,), followed across speed and
+        named by the model's modes, with the names of the columns: ``bikegen.modes.follow``
+        (the same names and column order on any grid of speeds)."""
+        P = self.parameters(p)
+        if P.shape != ():
+            raise ValueError(f"modes: one design at a time, got parameters of shape {P.shape}")
+        return _modes.follow(lambda v: self.eigenvalues(P, v), speeds,
+                             lambda v: self.state_space(P, v)[0], self.declared_modes)
 
     def stable_width(self, coef, vmax):
         """Total length of the speed intervals in (0, vmax) where each design (rows of the

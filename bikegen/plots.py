@@ -50,6 +50,10 @@ def _pyplot():
     return plt
 
 
+#: Colours of the eigenvalue figure's modes, in the order of their columns (bikegen.modes.follow
+#: puts the named modes in their declared order: the Whipple's weave, capsize, castering).
+MODE_COLOURS = ("tab:blue", "tab:red", "tab:green", "tab:purple", "tab:orange", "tab:brown",
+                "tab:olive", "tab:cyan", "tab:pink", "k")
 #: The eigenvalue figure's vertical range (1/s) when the curves go beyond it.
 EIG_FRAME = (-10.0, 10.0)
 
@@ -57,8 +61,8 @@ EIG_FRAME = (-10.0, 10.0)
 def eigenvalues_vs_speed(speeds, eig, boundaries=None, title=None, path=None, names=None):
     """Real parts (solid) and imaginary parts (dashed) of the eigenvalues versus speed, modes
     named and followed continuously, stable range shaded -- like Meijaard et al. (2007), Fig. 3.
-    ``eig`` as :func:`bikegen.modes.follow` returns it with its ``names``, or raw (then
-    tracked and named here). The vertical range fits the curves within EIG_FRAME; a curve that
+    ``eig`` as :func:`bikegen.modes.follow` (a linear model's ``modes``) returns it with its
+    ``names``, or raw (then tracked here, its columns called 'mode k'). The vertical range fits the curves within EIG_FRAME; a curve that
     leaves it is marked where it leaves, with its value at the end of the sweep.
     Returns the matplotlib Figure (saved to ``path`` when given)."""
     plt = _pyplot()
@@ -73,7 +77,6 @@ def eigenvalues_vs_speed(speeds, eig, boundaries=None, title=None, path=None, na
     if cut.size:                                               # modes there run backward
         speeds = np.insert(speeds, cut, np.nan)
         tracked = np.insert(tracked, cut, np.nan, axis=0)
-    colours = {"weave": "tab:blue", "capsize": "tab:red", "castering": "tab:green"}
     fig, ax = plt.subplots(figsize=(8.5, 5))
     values = np.concatenate([tracked.real.ravel(), np.abs(tracked.imag).ravel()])
     lo = max(EIG_FRAME[0], float(np.nanmin(values)))
@@ -81,11 +84,11 @@ def eigenvalues_vs_speed(speeds, eig, boundaries=None, title=None, path=None, na
     pad = 0.05 * max(hi - lo, 1.0)
     lo, hi = lo - pad, hi + pad
     done = set()
-    others = iter(("tab:purple", "tab:orange", "tab:brown", "tab:olive", "tab:cyan", "tab:pink",
-                   "tab:gray", "k"))
-    for name in names:                     # modes without a benchmark name: a colour each
+    palette = iter(MODE_COLOURS)
+    colours = {}
+    for name in names:                     # a colour per mode, in the order of the columns
         if name not in colours:
-            colours[name] = next(others, "tab:gray")
+            colours[name] = next(palette, "tab:gray")
     for k in range(tracked.shape[1]):
         colour = colours[names[k]]
         lab = names[k] if names[k] not in done else None

@@ -41,6 +41,7 @@ coefficients = _MODEL.coefficients
 state_space = _MODEL.state_space
 charpoly = _MODEL.charpoly
 eigenvalues = _MODEL.eigenvalues
+modes = _MODEL.modes
 is_stable = _MODEL.is_stable
 boundaries = _MODEL.boundaries
 stable_width = _MODEL.stable_width

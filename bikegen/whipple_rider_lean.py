@@ -49,6 +49,7 @@ coefficients = _LINEAR.coefficients
 state_space = _LINEAR.state_space
 charpoly = _LINEAR.charpoly
 eigenvalues = _LINEAR.eigenvalues
+modes = _LINEAR.modes
 is_stable = _LINEAR.is_stable
 boundaries = _LINEAR.boundaries
 stable_width = _LINEAR.stable_width

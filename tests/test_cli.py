@@ -134,8 +134,8 @@ def test_eigenvalue_figure_curves_cross_zero_at_the_boundaries(tmp_path):
     p = whipple.benchmark_parameters()
     speeds = np.linspace(0, 10, 1001)
     b = whipple.boundaries(p)
-    fig = plots.eigenvalues_vs_speed(speeds, whipple.eigenvalues(p, speeds), b,
-                                     path=tmp_path / "f.png")
+    eig, names = whipple.modes(p, speeds)
+    fig = plots.eigenvalues_vs_speed(speeds, eig, b, path=tmp_path / "f.png", names=names)
     assert (tmp_path / "f.png").stat().st_size > 10_000
     ax = fig.axes[0]
     found = {}
@@ -279,6 +279,28 @@ def test_simulate_many_reports_the_same_falls_as_simulate():
             assert math.isnan(batch.fall["t"][k]) and batch.fall["cause"][k] == ""
         else:
             assert batch.fall["t"][k] == one.fall.t and batch.fall["cause"][k] == one.fall.cause
+
+
+def test_eig_names_the_leaning_riders_modes(capsys, tmp_path):
+    """bikegen eig --model rider-lean: the printed table and the CSV name the six columns as
+    the model's modes (bikegen.modes), values equal to the API's to the CSV's 17 digits."""
+    from bikegen import whipple_rider_lean as wrl
+    p = wrl.browser_jason_parameters()
+    speeds = np.linspace(0, 10, 11)
+    eig, names = wrl.modes(p, speeds)
+    assert names == ["weave", "weave", "capsize", "castering", "rider", "rider"]
+    rc, out, err = run(capsys, "eig", "--model", "rider-lean", "--bike", "browser-jason",
+                       "--speeds", "0:10:11")
+    assert rc == 0, err
+    assert out.splitlines()[0].split()[2::2] == names
+    csv = tmp_path / "r.csv"
+    rc, _, err = run(capsys, "eig", "--model", "rider-lean", "--speeds", "0:10:11",
+                     "--csv", str(csv))
+    assert rc == 0, err
+    header = csv.read_text().splitlines()[0].split(",")
+    assert header[1::2] == [f"{n}_{k}_re" for k, n in enumerate(names)]
+    data = np.loadtxt(csv, delimiter=",", skiprows=1)
+    assert np.allclose(data[:, 1::2] + 1j * data[:, 2::2], eig, rtol=1e-15, atol=0)
 
 
 def test_eig_labels_follow_the_modes_on_any_grid(capsys, tmp_path):
@@ -444,7 +466,7 @@ def test_eigenvalue_figure_title_and_units(tmp_path):
     assert bicycles.title(path) == "Browser" and bicycles.title("browser") == "browser"
     p = whipple.benchmark_parameters()
     speeds = np.linspace(0, 10, 201)
-    eig, names = modes.follow(lambda v: whipple.eigenvalues(p, v), speeds)
+    eig, names = whipple.modes(p, speeds)
     fig = plots.eigenvalues_vs_speed(speeds, eig, whipple.boundaries(p), names=names)
     texts = [t.get_text() for t in fig.axes[0].texts]
     assert any(t.startswith("weave speed 4.292 m/s") for t in texts)

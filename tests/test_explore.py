@@ -25,7 +25,7 @@ pytest.importorskip("uvicorn")
 pytest.importorskip("plotly")
 
 import bikegen  # noqa: E402
-from bikegen import bicycles, modes, whipple, whipple_nonlinear as wn  # noqa: E402
+from bikegen import bicycles, whipple, whipple_nonlinear as wn  # noqa: E402
 from bikegen import explore  # noqa: E402
 from bikegen.explore import api  # noqa: E402
 
@@ -130,10 +130,10 @@ def test_eigenvalues_equal_the_python_api(server, bike):
     status, d = post(server, "/api/eig", {"parameters": p, "speeds": [0.0, 10.0, 1000]})
     assert status == 200
     v = np.linspace(0.0, 10.0, 1000)
-    want = modes.track(whipple.eigenvalues(p, v))
+    want, names = whipple.modes(p, v)
     assert np.array_equal(decode(d["speeds"]), v)
     assert np.array_equal(decode(d["re"]) + 1j * decode(d["im"]), want)     # bit for bit
-    assert d["modes"] == modes.label(want)
+    assert d["modes"] == names == ["weave", "weave", "capsize", "castering"]
     b = whipple.boundaries(p)
     assert d["boundaries"]["weave"] == [x for x in b["weave"] if np.isfinite(x)]
     assert d["boundaries"]["capsize"] == [x for x in b["capsize"] if np.isfinite(x)]
@@ -398,12 +398,12 @@ def test_concurrent_clients_are_each_answered_correctly(server):
         for q, (status, d) in got:
             assert status == 200
             assert np.array_equal(decode(d["re"]) + 1j * decode(d["im"]),
-                                  modes.track(whipple.eigenvalues(q, np.linspace(0, 10, 200))))
+                                  whipple.modes(q, np.linspace(0, 10, 200))[0])
 
 
 def test_every_linear_model_of_the_registry_is_served(server):
     """Whatever linear models the registry holds (any number of degrees of freedom), each one's
-    nominal set is served and its eigenvalues equal its runtime's."""
+    nominal set is served and its eigenvalues and mode names equal its runtime's."""
     for name in api.linear_models():
         m = bikegen.model(name)
         bike = m.spec["nominal"] and next(iter(m.spec["nominal"]))
@@ -412,8 +412,9 @@ def test_every_linear_model_of_the_registry_is_served(server):
         status, d = post(server, "/api/eig", {"model": name, "parameters": p["parameters"],
                                               "speeds": [0.5, 8.0, 50]})
         assert status == 200 and len(d["modes"]) == 2 * m.dof
-        want = modes.track(m.eigenvalues(p["parameters"], np.linspace(0.5, 8.0, 50)))
+        want, names = m.modes(p["parameters"], np.linspace(0.5, 8.0, 50))
         assert np.array_equal(decode(d["re"]) + 1j * decode(d["im"]), want)
+        assert d["modes"] == names and not any(n.startswith("mode ") for n in names)
 
 
 def test_slider_ranges_hold_the_value_within_the_rules():

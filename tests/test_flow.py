@@ -101,7 +101,7 @@ def test_c_headers_declare_the_spec_entry_points_and_error_codes(model, analysis
 
 def _spec_name_lists():
     """Every list of names a spec holds (parameters, states, inputs, coordinates, coefficients,
-    q, u, torques)."""
+    q, u, torques, modes)."""
     lists = []
     for path in sorted(GENERATED.glob("*.spec.json")):
         spec = json.loads(path.read_text())
@@ -110,6 +110,8 @@ def _spec_name_lists():
             for key in ("state", "input", "coordinates", "coefficients", "q", "u", "torques"):
                 if isinstance(part.get(key), list):
                     lists.append(part[key])
+            if isinstance(part.get("modes"), list):          # the modes' names
+                lists.append([m["name"] for m in part["modes"]])
     return [set(x) for x in lists if len(x) >= 3]
 
 

@@ -19,7 +19,7 @@ import warnings
 import numpy as np
 
 import bikegen
-from bikegen import bicycles, modes, params
+from bikegen import bicycles, params
 from bikegen.nonlinear import FALL_LIMITS
 
 from . import geometry
@@ -335,11 +335,11 @@ def eigenvalues(req):
     name, P, warns = _request(req)
     m = _linear(name)
     speeds = _grid(req, "speeds", LIMITS["speeds"], [0.0, 10.0, 1000])
-    eig = modes.track(m.eigenvalues(P, speeds))
+    eig, names = m.modes(P, speeds)
     b = m.boundaries(P)
     stable = b.pop("stable")
     return {"speeds": encode(speeds), "re": encode(eig.real), "im": encode(eig.imag),
-            "modes": modes.label(eig),
+            "modes": names,
             "boundaries": {k: [float(x) for x in np.ravel(v) if np.isfinite(x)]
                            for k, v in b.items()},
             "stable": [[float(lo), _finite_or_none(hi)] for lo, hi in stable],

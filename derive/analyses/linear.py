@@ -217,6 +217,56 @@ def c_table_expressions(layout):
     return polynomial, conditions
 
 
+#: Eigenvalues a mode of each kind takes: an oscillation is a complex-conjugate pair, a real
+#: mode one real eigenvalue, a pair either of those two (a degree of freedom's two roots).
+MODE_KINDS = {"oscillatory": 2, "real": 1, "pair": 2}
+#: A mode's optional speed: of the modes with the same coordinates, every 'slow' one's
+#: eigenvalues are smaller in modulus than every 'fast' one's.
+MODE_SPEEDS = ("slow", "fast")
+#: Where a mode is named: at the top of a sweep from rest ('speed', the default) or at rest.
+MODE_AT = ("speed", "rest")
+
+
+def mode_declarations(decl, n):
+    """The declared modes of motion (``decl["modes"]``, optional: name, kind of MODE_KINDS, the
+    coordinates that dominate its eigenvectors, optionally a speed of MODE_SPEEDS and where it
+    is named, of MODE_AT), checked: 2 n eigenvalues in all, known
+    coordinates, and the boundary names among them (the oscillatory boundary an oscillatory
+    mode's, the divergence a real mode's). The runtime names eigenvalues by them
+    (bikegen.modes)."""
+    out, names = [], {}
+    if not decl.get("modes"):
+        return out                 # none declared: the runtime calls the eigenvalues 'mode k'
+    for m in decl["modes"]:
+        if m["kind"] not in MODE_KINDS:
+            raise ValueError(f"mode {m['name']!r}: kind {m['kind']!r} not one of "
+                             f"{', '.join(MODE_KINDS)}")
+        unknown = set(m["coordinates"]) - set(decl["coordinates"])
+        if unknown or not m["coordinates"]:
+            raise ValueError(f"mode {m['name']!r}: coordinates {sorted(unknown)} are not the "
+                             f"model's {decl['coordinates']}")
+        if m["name"] in names:
+            raise ValueError(f"mode {m['name']!r} declared twice")
+        if m.get("speed") not in (None,) + MODE_SPEEDS:
+            raise ValueError(f"mode {m['name']!r}: speed {m['speed']!r} not one of "
+                             f"{', '.join(MODE_SPEEDS)}")
+        if m.get("at", "speed") not in MODE_AT:
+            raise ValueError(f"mode {m['name']!r}: at {m['at']!r} not one of "
+                             f"{', '.join(MODE_AT)}")
+        names[m["name"]] = m["kind"]
+        out.append({"name": m["name"], "kind": m["kind"],
+                    "coordinates": list(m["coordinates"]), "speed": m.get("speed"),
+                    "at": m.get("at", "speed")})
+    total = sum(MODE_KINDS[m["kind"]] for m in out)
+    if total != 2 * n:
+        raise ValueError(f"the modes take {total} eigenvalues, the model has {2 * n}")
+    for boundary, kinds in (("oscillatory", ("oscillatory",)), ("divergence", ("real",))):
+        name = decl["boundary_names"][boundary]
+        if names.get(name) not in kinds:
+            raise ValueError(f"{boundary} boundary {name!r}: not a declared {kinds[0]} mode")
+    return out
+
+
 def derive(module):
     model = module.MODEL
     decl = model.analyses["linear"]
@@ -257,6 +307,7 @@ def derive(module):
         "gravity": decl.get("gravity", "g"),      # None: K0 is the whole stiffness at rest
         "stability": layout,
         "boundary_names": dict(decl["boundary_names"]),
+        "modes": mode_declarations(decl, n),
         "warm_run": WARM_RUN,
         "kernels": kernel_layout(fns),
         "entry_points": (ENTRY_POINTS if closed else

@@ -137,6 +137,17 @@ RULES = (
     ms.inertia("front frame", "IHxx", "IHyy", "IHzz", "IHxz", strict=False),
 )
 
+#: The modes of motion by their names in the literature (Meijaard et al. 2007, sec. 4): the
+#: weave, an oscillation of roll and steer; the capsize, the slow real mode (mostly roll); the
+#: castering, the fast real mode (mostly steer). All three are roll-and-steer motions, told
+#: apart by kind and speed, so that a design whose fast real mode has more roll than steer
+#: still has its castering mode. bikegen.modes names the eigenvalues by them.
+MODES = (
+    {"name": "weave", "kind": "oscillatory", "coordinates": ["roll", "steer"]},
+    {"name": "capsize", "kind": "real", "coordinates": ["roll", "steer"], "speed": "slow"},
+    {"name": "castering", "kind": "real", "coordinates": ["roll", "steer"], "speed": "fast"},
+)
+
 MODEL = ms.Model(
     name="whipple",
     title="The Carvallo-Whipple bicycle",
@@ -150,6 +161,7 @@ MODEL = ms.Model(
                    "inputs": ["roll torque", "steer torque"], "gravity": "g",
                    # the stability boundaries by their names in the literature
                    "boundary_names": {"oscillatory": "weave", "divergence": "capsize"},
+                   "modes": MODES,
                    "units": {"coordinates": "rad", "inputs": "N m", "speed": "m/s"}},
         "nonlinear": {"q": [f"q{k}" for k in range(1, 9)],
                       "u": [f"u{k}" for k in range(1, 9)],

@@ -57,7 +57,7 @@ import sympy as sp
 import sympy.physics.mechanics as me
 
 from .. import modelspec as ms
-from .whipple import WhippleModel
+from .whipple import MODES as WHIPPLE_MODES, WhippleModel
 
 #: Parameter names (BicycleParameters' ``MooreRiderLean2012`` parameterization), in the order
 #: every kernel takes them.
@@ -187,6 +187,16 @@ LINEARIZATION = {
     "gravity": None,
 }
 
+#: The Whipple bicycle's modes and the rider's: the two eigenvalues the lean joint adds, whose
+#: eigenvectors lean dominates at rest, where the upper body is an inverted pendulum on its
+#: joint (an oscillation on a stiff joint, two real roots on a soft or well damped one). They
+#: are named there: at speed the slow root of a soft, well damped joint is mostly roll and the
+#: fast one mixes with the castering. Moore (2012), sec. Leaning rider extension, calls it the
+#: rider mode ("the highly unstable rider mode" when k9 = c9 = 0).
+MODES = WHIPPLE_MODES + (
+    {"name": "rider", "kind": "pair", "coordinates": ["lean"], "at": "rest"},
+)
+
 MODEL = ms.Model(
     name="whipple_rider_lean",
     title="The Whipple bicycle with a leaning rider",
@@ -200,6 +210,7 @@ MODEL = ms.Model(
                    "inputs": ["roll torque", "steer torque", "lean torque"],
                    "gravity": None,
                    "boundary_names": {"oscillatory": "weave", "divergence": "capsize"},
+                   "modes": MODES,
                    "units": {"coordinates": "rad", "inputs": "N m", "speed": "m/s"}},
         "nonlinear": {"q": [f"q{k}" for k in range(1, 10)],
                       "u": [f"u{k}" for k in range(1, 10)],
