@@ -34,19 +34,22 @@ def _looks_like_a_path(text):
     return any(sep in text for sep in ("/", "\\")) or pathlib.Path(text).suffix != ""
 
 
-def load(name_or_file, check=False):
+def load(name_or_file, check=False, uncertainties=False):
     """Benchmark parameters of a bicycle given by name or by the path of a parameter file
     (FileNotFoundError for a path that does not exist, ValueError for an unknown name); with
-    ``check``, validated (an invalid value names the file and line)."""
+    ``check``, validated (an invalid value names the file and line); with ``uncertainties``,
+    (values, uncertainties) as ``whipple.load_parameters`` gives them (the benchmark's are
+    exact: 0)."""
     from bikegen import whipple
     text = str(name_or_file)
     if text.lower() == "benchmark":
-        return whipple.benchmark_parameters()
+        values = whipple.benchmark_parameters()
+        return (values, {n: 0.0 for n in values}) if uncertainties else values
     candidate = pathlib.Path(text)
     if candidate.is_file():
-        return whipple.load_parameters(candidate, check=check)
+        return whipple.load_parameters(candidate, uncertainties=uncertainties, check=check)
     if candidate.is_dir():
         raise IsADirectoryError(21, "is a directory", text)
     if _looks_like_a_path(text):
         raise FileNotFoundError(2, "no such file", text)
-    return whipple.load_parameters(path(text), check=check)
+    return whipple.load_parameters(path(text), uncertainties=uncertainties, check=check)

@@ -59,12 +59,12 @@ EIG_FRAME = (-10.0, 10.0)
 
 
 def eigenvalues_vs_speed(speeds, eig, boundaries=None, title=None, path=None, names=None):
-    """Real parts (solid) and imaginary parts (dashed) of the eigenvalues versus speed, modes
-    named and followed continuously, stable range shaded -- like Meijaard et al. (2007), Fig. 3.
+    """Real parts (solid) and imaginary parts (dashed) of the eigenvalues versus speed, modes named
+    and followed continuously, stable range shaded -- like Meijaard et al. (2007), Fig. 3.
     ``eig`` as :func:`bikegen.modes.follow` (a linear model's ``modes``) returns it with its
-    ``names``, or raw (then tracked here, its columns called 'mode k'). The vertical range fits the curves within EIG_FRAME; a curve that
-    leaves it is marked where it leaves, with its value at the end of the sweep.
-    Returns the matplotlib Figure (saved to ``path`` when given)."""
+    ``names``, or raw (then tracked here, its columns called 'mode k'). The vertical range fits
+    the curves within EIG_FRAME; a curve that leaves it is marked where it leaves, with its value
+    at the end of the sweep. Returns the matplotlib Figure (saved to ``path`` when given)."""
     plt = _pyplot()
     speeds = np.asarray(speeds, dtype=float)
     if names is None:

@@ -24,6 +24,11 @@ m_i, mass centre (x_i, z_i) and inertia I_i about it,
 plane y = 0). It does what BicycleParameters' ``Bicycle.add_rider`` does with its
 precomputed rider files.
 
+:func:`combine_uncertainties` carries the files' standard deviations through these formulas
+(first order, independent inputs; ``with_rider(p, rider, uncertainties=(bicycle's, rider's))``
+and ``bicycle_with_rider(..., uncertainties=True)``), in the form ``bikegen.uncertainty``
+takes.
+
 A bicycle whose body B already includes a rider (the benchmark set does: its B is the rear
 frame with a rigid rider) gets a second one from :func:`with_rider`, which sees only numbers
 and cannot tell; :func:`bicycle_with_rider`, which takes bicycles by name or file, refuses
@@ -233,12 +238,59 @@ def combine(a, b):
     }
 
 
+#: Step of the complex-step derivatives of :func:`combine_uncertainties`, relative to
+#: max(1, |x|) (any tiny step is exact: no difference is taken).
+COMPLEX_STEP = 1e-30
+
+
+def combine_uncertainties(a, ua, b, ub):
+    """Standard deviations of :func:`combine`'s outputs from those of its inputs: ``a``, ``b``
+    the two bodies (mappings of :data:`PARAMETERS`), ``ua``, ``ub`` their standard deviations
+    (same names and units; floats or arrays that broadcast). First order, every input an
+    independent normal (the convention of ``bikegen.uncertainty``): sigma_j^2 = sum_k
+    (d out_j / d in_k sigma_k)^2, with the derivatives of the combination's formulas taken by
+    the complex step (exact to rounding: the formulas are rational). The outputs are correlated
+    (every one depends on both masses); these are their marginal standard deviations."""
+    bodies = ({n: np.asarray(a[n], dtype=float) for n in PARAMETERS},
+              {n: np.asarray(b[n], dtype=float) for n in PARAMETERS})
+    sigmas = ({n: np.asarray(ua[n], dtype=float) for n in PARAMETERS},
+              {n: np.asarray(ub[n], dtype=float) for n in PARAMETERS})
+    var = {n: 0.0 for n in PARAMETERS}
+    for side in (0, 1):
+        for k in PARAMETERS:
+            step = COMPLEX_STEP * np.maximum(1.0, np.abs(bodies[side][k]))
+            moved = [dict(bodies[0]), dict(bodies[1])]
+            moved[side][k] = bodies[side][k] + 1j * step
+            out = combine(*moved)
+            for n in PARAMETERS:
+                var[n] = var[n] + (np.imag(out[n]) / step * sigmas[side][k]) ** 2
+    return {n: np.sqrt(v) for n, v in var.items()}
+
+
+def _sigmas(u, names, what):
+    """A mapping of standard deviations for ``names``: all present, finite, nonnegative."""
+    if not hasattr(u, "keys"):
+        raise TypeError(f"{what} uncertainties must be a mapping of parameter name -> "
+                        f"standard deviation")
+    missing = [n for n in names if n not in u]
+    if missing:
+        raise ValueError(f"{what} uncertainties: missing parameter(s): " + ", ".join(missing))
+    out = {}
+    for n in names:
+        x = np.asarray(u[n], dtype=float)
+        if not (np.isfinite(x) & (x >= 0)).all():
+            raise ValueError(f"{what} uncertainties: parameter {n!r} must be a finite "
+                             f"standard deviation >= 0, got {u[n]!r}")
+        out[n] = x
+    return out
+
+
 def _plain(value):
     arr = np.asarray(value, dtype=float)
     return float(arr) if arr.ndim == 0 else arr
 
 
-def with_rider(p, rider):
+def with_rider(p, rider, uncertainties=None):
     """Benchmark parameters of bicycle ``p`` with ``rider`` fixed to its rear frame B.
 
     ``p``: the 26 Whipple parameters (a mapping or a validated ``whipple.parameters``
@@ -249,15 +301,32 @@ def with_rider(p, rider):
     theorem, see the module), the others as ``p`` gives them (floats for scalars).
 
     If ``p``'s body B already includes a rider (the benchmark set's does), the result has both.
+
+    ``uncertainties``: (the bicycle's, the rider's) standard deviations, mappings of the 26
+    parameters and of :data:`PARAMETERS` (the second item of ``whipple.load_parameters(path,
+    uncertainties=True)`` and of ``load(name, uncertainties=True)``); then returns (values,
+    uncertainties) in the form ``bikegen.uncertainty.propagate`` takes: body B's by
+    :func:`combine_uncertainties` (first order, independent inputs), the others the
+    bicycle's. The combined body's parameters are correlated and are propagated as
+    independent by ``bikegen.uncertainty``, as every file's are.
     """
     from . import whipple
 
     bike = whipple.parameters(p)
     body = rider_parameters(rider)
     out = bike.as_dict()
-    merged = combine({n: bike[n] for n in PARAMETERS}, {n: body[n] for n in PARAMETERS})
+    a, b = {n: bike[n] for n in PARAMETERS}, {n: body[n] for n in PARAMETERS}
+    merged = combine(a, b)
     out.update({n: _plain(v) for n, v in merged.items()})
-    return out
+    if uncertainties is None:
+        return out
+    if not isinstance(uncertainties, (tuple, list)) or len(uncertainties) != 2:
+        raise TypeError("uncertainties must be (bicycle's, rider's) standard deviations")
+    ub = _sigmas(uncertainties[0], bike.names, "bicycle")
+    ur = _sigmas(uncertainties[1], PARAMETERS, "rider")
+    sigma = {n: _plain(ub[n]) for n in bike.names}
+    sigma.update({n: _plain(v) for n, v in combine_uncertainties(a, ub, b, ur).items()})
+    return out, sigma
 
 
 def _shipped_bicycle(bike):
@@ -271,14 +340,15 @@ def _shipped_bicycle(bike):
     return None
 
 
-def bicycle_with_rider(bike, rider):
+def bicycle_with_rider(bike, rider, uncertainties=False):
     """Benchmark parameters of a bicycle given by name or file (as ``bicycles.load``) with a
     rider given by name or file (as :func:`load`; a rider named without its bicycle, e.g.
     'jason', takes the file measured on this bicycle). The entry point of ``--rider``.
 
     A shipped bicycle that already includes a rider (:data:`BICYCLES_WITH_RIDER`) is refused
     with a ValueError; for any other bicycle file it is the caller's claim that it holds no
-    rider."""
+    rider. With ``uncertainties=True`` returns (values, uncertainties) from both files'
+    ``value+/-u`` (:func:`with_rider`)."""
     shipped = _shipped_bicycle(bike)
     if shipped in BICYCLES_WITH_RIDER:
         seats = sorted({b for _, _, b in _shipped().values() if b})
@@ -287,4 +357,8 @@ def bicycle_with_rider(bike, rider):
                          f"measured on {', '.join(seats)})")
     candidate = pathlib.Path(str(rider))
     hint = None if candidate.is_file() or str(rider).lower() in _shipped() else shipped
-    return with_rider(_bicycles.load(bike), load(rider, bicycle=hint))
+    if not uncertainties:
+        return with_rider(_bicycles.load(bike), load(rider, bicycle=hint))
+    values, sigma = _bicycles.load(bike, uncertainties=True)
+    rider_values, rider_sigma = load(rider, bicycle=hint, uncertainties=True)
+    return with_rider(values, rider_values, uncertainties=(sigma, rider_sigma))

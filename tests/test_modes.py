@@ -151,14 +151,14 @@ def _shares(p, v, eig):
 
 @pytest.mark.parametrize("k9, c9", JOINTS)
 def test_rider_lean_modes_are_dominated_by_their_coordinates(k9, c9):
-    """Every joint names all six eigenvalues: weave, weave, capsize, castering, rider, rider,
-    and numpy's eigenvectors of the state matrix bear the names out (shares of the squared
-    coordinate components): at 10, 20 and 40 m/s, wherever the castering is real, the capsize
-    is real and roll carries more than 0.9 of it, steer more than 0.9 of the castering, the
-    capsize is the slower of the two, and at 10 m/s the weave is the oscillation with the
-    largest roll-and-steer share (faster, the rider's lean takes over the weave of a stiff
-    joint, as Moore (2012) finds in de Lorenzo's model); each rider eigenvalue is dominated by lean (> 1/2) at rest
-    or at 10 m/s, and at rest for the joints Moore (2012) and de Lorenzo use."""
+    """Every joint names all six eigenvalues: weave, weave, capsize, castering, rider, rider, and
+    numpy's eigenvectors of the state matrix bear the names out (shares of the squared coordinate
+    components): at 10, 20 and 40 m/s, wherever the castering is real, the capsize is real and roll
+    carries more than 0.9 of it, steer more than 0.9 of the castering, the capsize is the slower of
+    the two, and at 10 m/s the weave is the oscillation with the largest roll-and-steer share
+    (faster, the rider's lean takes over the weave of a stiff joint, as Moore (2012) finds in de
+    Lorenzo's model); each rider eigenvalue is dominated by lean (> 1/2) at rest or at 10 m/s, and
+    at rest for the joints Moore (2012) and de Lorenzo use."""
     p = _rider(k9, c9)
     coords = list(wrl.COORDINATES)
     speeds = np.array([0.0, 10.0, 20.0, 40.0])

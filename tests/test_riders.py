@@ -110,6 +110,77 @@ def test_combination_equals_bicycleparameters(reference):
             assert got[k] == pytest.approx(want[k], rel=1e-14, abs=0), (entry["rider_file"], k)
 
 
+def test_combined_uncertainties_equal_bicycleparameters(reference):
+    """bicycle_with_rider(..., uncertainties=True) carries the files' value+/-u through the
+    combination as BicycleParameters' add_rider does with the uncertainties package (first
+    order, correlations included): the inputs' standard deviations as it reads them, and
+    those of all 26 combined parameters to 1e-12 relative (observed: 1.1e-15), zero where
+    its are; the values equal the plain combination."""
+    for entry in reference.values():
+        bike, name = entry["bicycle"].lower(), _name(entry)
+        values, sigma = _quiet(riders.bicycle_with_rider, bike, name, uncertainties=True)
+        assert values == _quiet(riders.bicycle_with_rider, bike, name)
+        _, bike_sigma = bicycles.load(bike, uncertainties=True)
+        _, rider_sigma = riders.load(name, uncertainties=True)
+        for k in whipple.PARAMETERS:
+            if k in entry["bicycle_std_devs"]:
+                assert bike_sigma[k] == entry["bicycle_std_devs"][k], k
+        assert rider_sigma == {k: entry["rider_std_devs"][k] for k in riders.PARAMETERS}
+        want = entry["combined_std_devs"]
+        assert set(sigma) == set(whipple.PARAMETERS)
+        for k in whipple.PARAMETERS:
+            assert sigma[k] == pytest.approx(want[k], rel=1e-12, abs=0), (entry["rider_file"], k)
+
+
+@settings(max_examples=100, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1))
+def test_combined_uncertainties_by_hand(seed):
+    """First-order propagation written out for random bodies: the total mass's standard deviation is
+    hypot(sigma_m1, sigma_m2) and, with only the masses uncertain, the mass centre's is |x1 - x2|
+    hypot(m2 sigma_m1, m1 sigma_m2) / m^2 (d x / d m1 = (x1 - x) / m), to 1e-13 relative (of |x1| +
+    |x2| for the mass centre); an inertia component uncertain alone passes unchanged; no uncertainty
+    gives none; the order of the bodies does not matter."""
+    rng = random.Random(seed)
+    a, b = _body(random_bicycle(rng)), _random_rider(rng)
+    zero = {k: 0.0 for k in riders.PARAMETERS}
+    sa, sb = dict(zero, mB=rng.uniform(0.01, 3.0)), dict(zero, mB=rng.uniform(0.01, 3.0))
+    got = riders.combine_uncertainties(a, sa, b, sb)
+    m = a["mB"] + b["mB"]
+    assert got["mB"] == pytest.approx(np.hypot(sa["mB"], sb["mB"]), rel=1e-13)
+    for c in ("xB", "zB"):
+        scale = np.hypot(b["mB"] * sa["mB"], a["mB"] * sb["mB"]) / m**2
+        want = abs(a[c] - b[c]) * scale          # x1 - x2 rounds to 1e-16 of |x1| + |x2|
+        assert got[c] == pytest.approx(want, rel=0, abs=1e-13 * (abs(a[c]) + abs(b[c])) * scale)
+    swapped = riders.combine_uncertainties(b, sb, a, sa)
+    assert all(swapped[k] == pytest.approx(got[k], rel=1e-13, abs=1e-300) for k in got)
+    for k in ("IBxx", "IByy", "IBzz", "IBxz"):
+        alone = riders.combine_uncertainties(a, dict(zero, **{k: 0.25}), b, zero)
+        assert alone[k] == pytest.approx(0.25, rel=1e-15)
+        assert all(alone[j] == 0.0 for j in alone if j != k)
+    assert all(v == 0.0 for v in riders.combine_uncertainties(a, zero, b, zero).values())
+
+
+def test_with_rider_uncertainties_broadcast_and_bad_input():
+    """Arrays of designs and riders broadcast in the uncertainties as in the values (each element
+    the scalar call's, 1e-15 relative); missing or negative standard deviations are one-line
+    errors naming the parameter."""
+    p, u = bicycles.load("browser", uncertainties=True)
+    r, ur = riders.load("jason-browser", uncertainties=True)
+    heavy = dict(r, mB=np.array([[60.0], [90.0]]))
+    values, sigma = _quiet(whipple.with_rider, p, heavy, uncertainties=(u, ur))
+    assert sigma["xB"].shape == (2, 1) and np.ndim(sigma["c"]) == 0
+    for k, mb in enumerate((60.0, 90.0)):
+        _, one = _quiet(whipple.with_rider, p, dict(r, mB=mb), uncertainties=(u, ur))
+        for n in riders.PARAMETERS:
+            assert np.ravel(sigma[n])[k] == pytest.approx(one[n], rel=1e-15, abs=0), n
+    with pytest.raises(ValueError, match="rider uncertainties: missing parameter.*IBxz"):
+        _quiet(whipple.with_rider, p, r, uncertainties=(u, {k: ur[k] for k in ur if k != "IBxz"}))
+    with pytest.raises(ValueError, match="bicycle uncertainties: parameter 'c' must be"):
+        _quiet(whipple.with_rider, p, r, uncertainties=(dict(u, c=-1.0), ur))
+    with pytest.raises(TypeError, match="uncertainties must be"):
+        _quiet(whipple.with_rider, p, r, uncertainties=u)
+
+
 def test_combined_eigenvalues_equal_bicycleparameters(reference):
     """Eigenvalues of the combined bicycles at 0..10 m/s equal BicycleParameters' Bicycle.eig
     as sets, to 1e-9 relative to the spectrum's size (observed 4e-15)."""

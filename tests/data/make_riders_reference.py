@@ -7,12 +7,15 @@ For every ``<Rider><Bicycle>Benchmark.txt`` in ``bikegen/data/riders/`` (copied
 unchanged from BicycleParameters, see ``bikegen/data/riders/SOURCE.md``) whose
 ``<Bicycle>Benchmark.txt`` is in ``bikegen/data/bicycles/``, this script lays
 the two files out in BicycleParameters' data layout in a temporary directory
-and records, with nominal values (uncertainties dropped):
+and records, with nominal values (uncertainties dropped) unless said:
 
 - the rider's and the bicycle's parameters as ``bicycleparameters.io`` reads them,
 - the combined benchmark parameters from ``Bicycle(<Bicycle>, pathToData=...)``
   followed by ``.add_rider(<Rider>)`` (cross-checked equal to
   ``bicycleparameters.inertia.combine_bike_rider`` called directly),
+- the standard deviations of the two files' parameters and of the combined ones as
+  BicycleParameters carries them through ``add_rider`` (the ``uncertainties``
+  package),
 - the eigenvalues of the combined bicycle at v = 0, 0.5, ..., 10 m/s from
   ``Bicycle.eig``,
 - the stable speed intervals of the combined bicycle in 0..V_MAX m/s: the sign
@@ -70,6 +73,12 @@ def f17(x):
 
 def sha256(path):
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def std_devs(par):
+    """The standard deviations BicycleParameters carries (the ``uncertainties`` package's
+    first-order propagation, correlations included); 0 for plain numbers."""
+    return {k: float(getattr(v, 'std_dev', 0.0)) for k, v in par.items()}
 
 
 def nominal(par):
@@ -150,6 +159,9 @@ def main():
             bike_par = nominal(bpio.load_parameter_text_file(str(bpath)))
             rider_par = nominal(bpio.load_parameter_text_file(str(rpath)))
             combined = nominal(bicycle.parameters['Benchmark'])
+            combined_std = std_devs(bicycle.parameters['Benchmark'])
+            bike_std = std_devs(bpio.load_parameter_text_file(str(bpath)))
+            rider_std = std_devs(bpio.load_parameter_text_file(str(rpath)))
             direct = combine_bike_rider(dict(bike_par), dict(rider_par))
             if any(float(direct[k]) != combined[k] for k in combined):
                 raise RuntimeError('add_rider and combine_bike_rider disagree: '
@@ -164,6 +176,10 @@ def main():
                 'bicycle_parameters': {k: f17(v) for k, v in bike_par.items()},
                 'combined_parameters': {k: f17(v)
                                         for k, v in combined.items()},
+                'rider_std_devs': {k: f17(v) for k, v in rider_std.items()},
+                'bicycle_std_devs': {k: f17(v) for k, v in bike_std.items()},
+                'combined_std_devs': {k: f17(v)
+                                      for k, v in combined_std.items()},
                 'speeds': [f17(v) for v in SPEEDS],
                 'eigenvalues_real': [[f17(z.real) for z in row]
                                      for row in evals],
@@ -177,7 +193,10 @@ def main():
             'each rider file of bikegen/data/riders combined with the bicycle '
             'it was measured on by Bicycle.add_rider, nominal values. '
             '"combined_parameters" are the benchmark parameters after '
-            'add_rider; eigenvalues of the combined bicycle at "speeds" from '
+            'add_rider; "*_std_devs" the standard deviations of the files\' '
+            'value+/-u and of the combined parameters as BicycleParameters '
+            'propagates them (the uncertainties package, first order, '
+            'correlations included); eigenvalues of the combined bicycle at "speeds" from '
             'Bicycle.eig (order within a row is numpy.linalg.eig\'s; compare '
             'as sets); "stable_intervals": [start, end] of each speed '
             'interval in 0..v_max where every eigenvalue of Bicycle.eig has '
