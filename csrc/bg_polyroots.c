@@ -48,17 +48,23 @@
  *  part exactly 0, whatever the path (the warm start is not used for them).
  *
  * Warm start (bg_poly_roots_warm): steps 1-2, then the given roots (scaled by 2^-k) as the
- * structured starting set of step 4 with at most BG_POLY_WARM_SWEEPS sweeps; accepted only if
- * every root meets the stopping test and the inclusion disks
+ * structured set, refined by at most BG_POLY_WARM_PASSES passes of a simultaneous (Jacobi)
+ * Aberth-Ehrlich step with compensated residuals (real roots by the compensated Horner scheme,
+ * each pair through its upper member by a compensated Goertzel scheme: division by the real
+ * quadratic of the pair, in real arithmetic, with the rounding errors carried along; its
+ * result is within a few units of eps |p| + eps^2 sum |b_k| |z|^(N-k), as compensated Horner's).
+ * A pass is accepted when the inclusion disks of the roots it started from
  *     |z - z_i| <= N (|p(z_i)| + 8 N eps sum |b_k| |z_i|^(N-k)) / |b_0 prod_{j != i} (z_i - z_j)|
- * are pairwise disjoint.  By the Weierstrass-correction inclusion theorem (Braess & Hadeler,
- * Numer. Math. 21 (1973) 161-165; Carstensen, Linear Algebra Appl. 151 (1991) 23-30) the
- * union of the disks holds all roots and a component of m disks exactly m roots, so disjoint
- * disks hold one root each; the set being conjugate-symmetric, a disk centred on the real axis
- * then holds a real root and the others non-real ones.  The warm result therefore has the
- * cold result's root count and real/complex split; it then gets the polishing of step 5.
- * Otherwise (a root crossing from a real pair to a complex pair, a cluster, a bad start) the
- * cold solver runs.
+ * are pairwise disjoint and every step is final: the error after an Aberth step is about
+ * |e_i|^2 sum_{j != i} |e_j| / |z_i - z_j|^2 (cubic convergence), which with the steps taken
+ * for the errors and the nearest-root distance must be below 2 eps |z_i|.  By the
+ * Weierstrass-correction inclusion theorem (Braess & Hadeler, Numer. Math. 21 (1973) 161-165;
+ * Carstensen, Linear Algebra Appl. 151 (1991) 23-30) the union of the disks holds all roots and
+ * a component of m disks exactly m roots, so disjoint disks hold one root each; the set being
+ * conjugate-symmetric, a disk centred on the real axis then holds a real root and the others
+ * non-real ones.  The warm result therefore has the cold result's root count and real/complex
+ * split, and (the last step taken from compensated residuals) its accuracy.  Otherwise (a root
+ * crossing from a real pair to a complex pair, a cluster, a bad start) the cold solver runs.
  *
  * Accuracy (measured in tests/test_polyroots.py against mpmath at 50 digits)
  *  - Separated roots: relative error ~1e-16 .. 1e-15 (within a few eps of the correctly
@@ -236,31 +242,42 @@ static void bg_pr_eval_cplx_(const bg_pr_poly_ *P, double x, double y, double p[
     *s = sv;
 }
 
-/* p(x) by the compensated Horner scheme. */
-static double bg_pr_comp_real_(const double *b, int d, double x)
+/* p(x) by the compensated Horner scheme; p'(x) and sum |b_i| |x|^(d-i) by plain Horner in the
+   same loop (into *dp, *s). */
+static double bg_pr_comp_real_(const double *b, int d, double x, double *dp, double *s)
 {
-    double r = b[0], c = 0.0, xh, xl;
+    double r = b[0], c = 0.0, dv = 0.0, sv = fabs(b[0]), ax = fabs(x), xh, xl;
     int i;
     bg_pr_split_(x, &xh, &xl);
     for (i = 1; i <= d; ++i) {
         double pr = r * x, rh, rl, pe, se;
+        dv = dv * x + r;
         bg_pr_split_(r, &rh, &rl);
         pe = rl * xl - (((pr - rh * xh) - rl * xh) - rh * xl);      /* r x = pr + pe */
         bg_pr_two_sum_(pr, b[i], &r, &se);
         c = c * x + (pe + se);
+        sv = sv * ax + fabs(b[i]);
     }
+    *dp = dv;
+    *s = sv;
     return r + c;
 }
 
-/* p(x + i y) by the compensated Horner scheme (real coefficients). */
-static void bg_pr_comp_cplx_(const double *b, int d, double x, double y, double p[2])
+/* p(x + i y) by the compensated Horner scheme (real coefficients); p'(x + i y) and
+   sum |b_i| |x + i y|^(d-i) by plain Horner in the same loop (into dp, *s). */
+static void bg_pr_comp_cplx_(const double *b, int d, double x, double y, double p[2],
+                             double dp[2], double *s)
 {
-    double rr = b[0], ri = 0.0, cr = 0.0, ci = 0.0, xh, xl, yh, yl;
+    double rr = b[0], ri = 0.0, cr = 0.0, ci = 0.0, dr = 0.0, di = 0.0, sv = fabs(b[0]);
+    double az = sqrt(x * x + y * y), xh, xl, yh, yl;
     int i;
     bg_pr_split_(x, &xh, &xl);
     bg_pr_split_(y, &yh, &yl);
     for (i = 1; i <= d; ++i) {
         double p1, e1, p2, e2, p3, e3, p4, e4, s1, f1, s2, f2, g1, t, rh, rl, ih, il;
+        t = dr * x - di * y + rr;
+        di = dr * y + di * x + ri;
+        dr = t;
         /* (rr + i ri)(x + i y): four error-free products, each factor split once */
         bg_pr_split_(rr, &rh, &rl);
         bg_pr_split_(ri, &ih, &il);
@@ -275,9 +292,81 @@ static void bg_pr_comp_cplx_(const double *b, int d, double x, double y, double 
         t = cr * x - ci * y + (((e1 - e2) + f1) + g1);
         ci = cr * y + ci * x + ((e3 + e4) + f2);
         cr = t;
+        sv = sv * az + fabs(b[i]);
     }
     p[0] = rr + cr;
     p[1] = ri + ci;
+    dp[0] = dr;
+    dp[1] = di;
+    *s = sv;
+}
+
+/* p(z), z = x + i y (y != 0, real coefficients), by a compensated Goertzel scheme: division by
+   the real quadratic (s - z)(s - conj z) = s^2 - t s + m, t = 2 x, m = x^2 + y^2,
+       u_k = b_k + t u_(k-1) - m u_(k-2) (k = 0 .. d - 1),  p(z) = b_d - m u_(d-2) + z u_(d-1),
+   in real arithmetic (two products a step instead of complex Horner's four) with every rounding
+   error of the recurrence (TwoProduct, TwoSum; m as the double-double x^2 + y^2) carried by the
+   same recurrence and added at the end, as the compensated Horner scheme does (Graillat,
+   Langlois & Louvet 2009).  p'(z) = 2 i y Q(z) + u_(d-1) with the quotient Q(s) = sum u_k
+   s^(d-2-k) evaluated by the plain recurrence, and sum |b_i| |z|^(d-i), into dp and *s. */
+static void bg_pr_comp_pair_(const double *b, int d, double x, double y, double p[2],
+                             double dp[2], double *s)
+{
+    double t = 2.0 * x, mh, ml, m1, m1e, m2, m2e, az, sv = fabs(b[0]);
+    double u1 = 0.0, u2 = 0.0, c1 = 0.0, c2 = 0.0, w1 = 0.0, w2 = 0.0, w3 = 0.0, w4 = 0.0;
+    double th, tl, mhh, mhl, u1h = 0.0, u1l = 0.0, u2h = 0.0, u2l = 0.0;
+    double P3, E3, P4, E4, S3, F3, S4, F4, xh, xl, qr, qi;
+    int k;
+    bg_pr_two_prod_(x, x, &m1, &m1e);
+    bg_pr_two_prod_(y, y, &m2, &m2e);
+    bg_pr_two_sum_(m1, m2, &mh, &ml);
+    ml += m1e + m2e;                            /* m = mh + ml to about eps^2 m */
+    az = sqrt(mh);
+    bg_pr_split_(t, &th, &tl);
+    bg_pr_split_(mh, &mhh, &mhl);
+    for (k = 0; k < d; ++k) {
+        double P1, E1, P2, E2, S1, F1, u, F2, e;
+        /* t u1 = P1 + E1, mh u2 = P2 + E2 (u1, u2 split when computed) */
+        P1 = t * u1;
+        E1 = u1l * tl - (((P1 - u1h * th) - u1l * th) - u1h * tl);
+        P2 = mh * u2;
+        E2 = u2l * mhl - (((P2 - u2h * mhh) - u2l * mhh) - u2h * mhl);
+        bg_pr_two_sum_(b[k], P1, &S1, &F1);
+        bg_pr_two_sum_(S1, -P2, &u, &F2);
+        e = ((E1 - E2) + (F1 + F2)) - ml * u2;
+        {
+            double c = e + t * c1 - mh * c2;
+            c2 = c1;
+            c1 = c;
+        }
+        if (k <= d - 3) {                       /* the quotient's recurrence */
+            double w = u + t * w1 - mh * w2;
+            w2 = w1;
+            w1 = w;
+        }
+        if (k == d - 3) { w3 = w1; w4 = w2; }
+        u2 = u1; u2h = u1h; u2l = u1l;
+        u1 = u;
+        bg_pr_split_(u1, &u1h, &u1l);
+        if (k > 0) sv = sv * az + fabs(b[k]);
+    }
+    sv = sv * az + fabs(b[d]);
+    /* Re p = b_d - m U_(d-2) + x U_(d-1), Im p = y U_(d-1), U = u + c */
+    P3 = mh * u2;
+    E3 = u2l * mhl - (((P3 - u2h * mhh) - u2l * mhh) - u2h * mhl);
+    bg_pr_split_(x, &xh, &xl);
+    P4 = x * u1;
+    E4 = u1l * xl - (((P4 - u1h * xh) - u1l * xh) - u1h * xl);
+    bg_pr_two_sum_(b[d], -P3, &S3, &F3);
+    bg_pr_two_sum_(S3, P4, &S4, &F4);
+    p[0] = S4 + (((F3 + F4) + (E4 - E3)) - ml * u2 - mh * c2 + x * c1);
+    p[1] = y * (u1 + c1);
+    /* Q(z) = (u_(d-2) - m w_(d-4)) + z w_(d-3) */
+    qr = u2 - mh * w4 + x * w3;
+    qi = y * w3;
+    dp[0] = u1 - 2.0 * y * qi;
+    dp[1] = 2.0 * y * qr;
+    *s = sv;
 }
 
 /* --------------------------------------------------------- structured set */
@@ -325,8 +414,8 @@ static double bg_pr_separation_(const bg_pr_set_ *R, double x, double y, int sel
    Newton correction is below BG_PR_TAU relative takes that Newton step instead and is done),
    then for every root the compensated residual and one guarded Newton step on it.  Returns 1
    when the sweeps ended with every root done, each final step was small enough for a
-   rounding-level result and the roots' inclusion disks are disjoint (the warm start's
-   acceptance test), else 0; the set stays conjugate-symmetric and finite either way. */
+   rounding-level result and the roots' inclusion disks are disjoint, else 0; the set stays
+   conjugate-symmetric and finite either way. */
 static int bg_pr_refine_(const bg_pr_poly_ *P, bg_pr_set_ *R, int max_sweeps)
 {
     int st[BG_PR_N], i, j, sweep, nr = R->nr, nc = R->nc, left = nr + nc, ok = 1, d = P->d;
@@ -429,8 +518,8 @@ static int bg_pr_refine_(const bg_pr_poly_ *P, bg_pr_set_ *R, int max_sweeps)
        |p'| / 2, the residual bound added to |p| and the step to the radius) are disjoint:
        each radius plus the largest one below the separation. */
     for (i = 0; i < nr; ++i) {
-        double x = R->xr[i], p, step;
-        p = bg_pr_comp_real_(P->b, d, x);
+        double x = R->xr[i], p, step, dpc, sc;
+        p = bg_pr_comp_real_(P->b, d, x, &dpc, &sc);
         sep[i] = bg_pr_separation_(R, x, 0.0, 1, i);
         rad[i] = 2.0 * d * (fabs(p) + bg_pr_stop_(P, sv[i])) / fabs(dv[i]);
         if (p == 0.0) continue;
@@ -442,7 +531,8 @@ static int bg_pr_refine_(const bg_pr_poly_ *P, bg_pr_set_ *R, int max_sweeps)
     }
     for (i = 0; i < nc; ++i) {
         double x = R->cu[i], y = R->cv[i], sr, si, pn, m, dn = bg_pr_norm1_(dvr[i], dvi[i]);
-        bg_pr_comp_cplx_(P->b, d, x, y, pz);
+        double dzc[2], sc;
+        bg_pr_comp_cplx_(P->b, d, x, y, pz, dzc, &sc);
         pn = bg_pr_norm1_(pz[0], pz[1]);
         sep[nr + i] = bg_pr_separation_(R, x, y, 0, i);
         rad[nr + i] = 3.0 * d * (pn + bg_pr_stop_(P, sv[nr + i])) / dn;     /* 1-norms */
@@ -462,6 +552,103 @@ static int bg_pr_refine_(const bg_pr_poly_ *P, bg_pr_set_ *R, int max_sweeps)
     for (i = 0; i < nr + nc; ++i)
         if (!(rad[i] + radmax < sep[i])) return 0;
     return 1;
+}
+
+/* One warm pass (the warm start, after steps 1-2): a simultaneous (Jacobi) Aberth-Ehrlich step
+   on the structured set with compensated residuals, z_i <- z_i - W_i, W_i = N_i / (1 - N_i S_i),
+   N_i = p(z_i) / p'(z_i), S_i = sum_{j != i} 1 / (z_i - z_j).  Before the step it computes the
+   Weierstrass inclusion radii d (|p(z_i)| + the plain evaluation's rounding bound) /
+   |b_0 prod_{j != i} (z_i - z_j)| and lower bounds sep_i of the distance to the nearest other
+   root.  Returns 1 when the disks are pairwise disjoint (radius_i + the largest radius < sep_i)
+   and every step meets the accuracy test: the error after an Aberth step being about
+   |e_i|^2 sum_j |e_j| / sep_i^2 (cubic convergence), taken with |W| for |e|, is at most
+   BG_PR_ACC eps |z_i|; 0 when it took the steps but they do not meet the tests yet (another
+   pass is due); -1 when a step is not finite, not below a quarter of the separation, or would
+   move a pair onto the real axis (the set is then left as it was). */
+#define BG_PR_ACC 2.0
+static int bg_pr_warm_pass_(const bg_pr_poly_ *P, bg_pr_set_ *R)
+{
+    int nr = R->nr, nc = R->nc, n = nr + nc, d = P->d, i, j, ok = 1;
+    double wr[BG_PR_N], wi[BG_PR_N], wa[BG_PR_N], sep[BG_PR_N], rad[BG_PR_N];
+    double radmax = 0.0, total = 0.0, b0 = P->ab[0];
+    for (i = 0; i < nr; ++i) {
+        double x = R->xr[i], p, dp, s, S = 0.0, prod = b0, sp = INFINITY, N;
+        p = bg_pr_comp_real_(P->b, d, x, &dp, &s);
+        for (j = 0; j < nr; ++j) {
+            double dx = x - R->xr[j];
+            if (j == i) continue;
+            S += 1.0 / dx;
+            prod *= dx;
+            sp = BG_PR_MIN_(sp, fabs(dx));
+        }
+        for (j = 0; j < nc; ++j) {              /* the pair u +- i v: 2 (x - u) / |x - w|^2 */
+            double dx = x - R->cu[j], v = R->cv[j], q = dx * dx + v * v;
+            S += 2.0 * dx / q;
+            prod *= q;
+            sp = BG_PR_MIN_(sp, BG_PR_MAX_(fabs(dx), v));
+        }
+        rad[i] = d * (fabs(p) + bg_pr_stop_(P, s)) / fabs(prod);
+        N = p / dp;
+        wr[i] = N / (1.0 - N * S);
+        wi[i] = 0.0;
+        wa[i] = fabs(wr[i]);
+        sep[i] = sp;
+        total += wa[i];
+    }
+    for (i = 0; i < nc; ++i) {
+        double x = R->cu[i], y = R->cv[i], pz[2], dz[2], s, Sr = 0.0, Si = -0.5 / y;
+        double pr = 0.0, pi = 2.0 * y * b0, sp = 2.0 * y, Nr, Ni, qr, qi, t;
+        bg_pr_comp_pair_(P->b, d, x, y, pz, dz, &s);
+        for (j = 0; j < nr; ++j) {              /* 1 / (z - x_j); prod (z - x_j) */
+            double dx = x - R->xr[j], den = 1.0 / (dx * dx + y * y);
+            Sr += dx * den;
+            Si -= y * den;
+            t = pr * dx - pi * y;
+            pi = pr * y + pi * dx;
+            pr = t;
+            sp = BG_PR_MIN_(sp, BG_PR_MAX_(fabs(dx), y));
+        }
+        for (j = 0; j < nc; ++j) {              /* 2 (z - u) / ((z - u)^2 + v^2); its product */
+            double dx, er, ei, fr, fi;
+            if (j == i) continue;
+            dx = x - R->cu[j];
+            er = dx * dx - y * y + R->cv[j] * R->cv[j];
+            ei = 2.0 * dx * y;
+            bg_pr_cdiv_(2.0 * dx, 2.0 * y, er, ei, &fr, &fi);
+            Sr += fr;
+            Si += fi;
+            t = pr * er - pi * ei;
+            pi = pr * ei + pi * er;
+            pr = t;
+            sp = BG_PR_MIN_(sp, BG_PR_MAX_(fabs(dx), fabs(y - R->cv[j])));
+        }
+        rad[nr + i] = d * (bg_pr_norm1_(pz[0], pz[1]) + bg_pr_stop_(P, s)) /
+                      sqrt(pr * pr + pi * pi);
+        bg_pr_cdiv_(pz[0], pz[1], dz[0], dz[1], &Nr, &Ni);
+        qr = 1.0 - (Nr * Sr - Ni * Si);
+        qi = -(Nr * Si + Ni * Sr);
+        bg_pr_cdiv_(Nr, Ni, qr, qi, &wr[nr + i], &wi[nr + i]);
+        wa[nr + i] = bg_pr_norm1_(wr[nr + i], wi[nr + i]);
+        sep[nr + i] = sp;
+        total += 2.0 * wa[nr + i];                  /* the pair's two members */
+    }
+    for (i = 0; i < n; ++i) {
+        if (!(wa[i] <= 0.25 * sep[i])) return -1;   /* NaN too */
+        if (i >= nr && !(R->cv[i - nr] - wi[i] > 0.0)) return -1;
+        if (!(rad[i] <= radmax)) radmax = rad[i];   /* NaN propagates */
+    }
+    for (i = 0; i < n; ++i) {
+        double az = i < nr ? fabs(R->xr[i]) : bg_pr_norm1_(R->cu[i - nr], R->cv[i - nr]);
+        if (!(rad[i] + radmax < sep[i]) ||
+            !(wa[i] * wa[i] * total <= BG_PR_ACC * DBL_EPSILON * az * sep[i] * sep[i]))
+            ok = 0;
+    }
+    for (i = 0; i < nr; ++i) R->xr[i] -= wr[i];
+    for (i = 0; i < nc; ++i) {
+        R->cu[i] -= wr[nr + i];
+        R->cv[i] -= wi[nr + i];
+    }
+    return ok;
 }
 
 /* ----------------------------------------------------------------- QR */
@@ -877,7 +1064,7 @@ int bg_poly_roots_warm(int degree, const double *a, const double *re0, const dou
 {
     bg_pr_poly_ P;
     bg_pr_set_ R;
-    int rc, ok = 0;
+    int rc, ok = 0, pass;
     if (warm) *warm = 0;
     if (re == 0 || im == 0 || re0 == 0 || im0 == 0) return BG_STATUS_NULL;
     rc = bg_pr_prepare_(degree, a, &P);
@@ -885,10 +1072,12 @@ int bg_poly_roots_warm(int degree, const double *a, const double *re0, const dou
         if (degree >= 1 && degree <= BG_PR_N) bg_pr_nan_(degree, re, im);
         return rc;
     }
-    if (P.d >= 3 && !bg_pr_is_even_(&P) && bg_pr_warm_set_(&P, degree, re0, im0, &R) &&
-        bg_pr_refine_(&P, &R, BG_POLY_WARM_SWEEPS)) {
-        ok = 1;
-    } else {
+    if (P.d >= 3 && !bg_pr_is_even_(&P) && bg_pr_warm_set_(&P, degree, re0, im0, &R)) {
+        for (pass = 0; pass < BG_POLY_WARM_PASSES && ok == 0; ++pass)
+            ok = bg_pr_warm_pass_(&P, &R);
+        ok = ok == 1;
+    }
+    if (!ok) {
         rc = bg_pr_cold_(&P, &R);
         if (rc != BG_STATUS_OK) {
             bg_pr_nan_(degree, re, im);
@@ -974,7 +1163,7 @@ int bg_poly_backward_error(int degree, const double *a, int count, const double 
     P.d = degree;
     for (i = 0; i < count; ++i) {
         double x = bg_pr_scale2_(re[i], -k), y = bg_pr_scale2_(im[i], -k);
-        double az = hypot(x, y), num, den = 0.0, pz[2];
+        double az = hypot(x, y), num, den = 0.0, pz[2], dpz[2], sz;
         const double *c = P.b;
         if (az > 0x1p60) {          /* far beyond the roots' scale: p(z) = z^N rev(1/z) */
             double w = 1.0 / (az * az);
@@ -983,9 +1172,9 @@ int bg_poly_backward_error(int degree, const double *a, int count, const double 
             az = 1.0 / az;
             c = rev;
         }
-        if (y == 0.0) num = fabs(bg_pr_comp_real_(c, degree, x));
+        if (y == 0.0) num = fabs(bg_pr_comp_real_(c, degree, x, dpz, &sz));
         else {
-            bg_pr_comp_cplx_(c, degree, x, y, pz);
+            bg_pr_comp_cplx_(c, degree, x, y, pz, dpz, &sz);
             num = hypot(pz[0], pz[1]);
         }
         for (j = 0; j <= degree; ++j) den = den * az + fabs(c[j]);

@@ -39,20 +39,21 @@ extern "C" {
 int bg_poly_roots(int degree, const double *a, double *re, double *im);
 
 /* Same, warm-started from the roots re0[], im0[] of a neighbouring polynomial (the output of a
-   previous call, e.g. at the previous speed of a sweep): refined by Aberth-Ehrlich iterations
-   that keep its numbers of real roots and of conjugate pairs, and accepted only when every
-   root meets the rounding-level stopping test within BG_POLY_WARM_SWEEPS sweeps and the
+   previous call, e.g. at the previous speed of a sweep, or a prediction from several): refined
+   by at most BG_POLY_WARM_PASSES simultaneous Aberth-Ehrlich steps with compensated residuals
+   that keep its numbers of real roots and of conjugate pairs, and accepted only when the
    Weierstrass inclusion disks of the roots are pairwise disjoint (each then holds exactly one
-   root, and a disk centred on the real axis a real root); otherwise, and when a[N] == 0 or
-   re0/im0 are not a valid conjugate-symmetric set, solved by bg_poly_roots.  Accepted or not,
-   the roots get the same final polishing, so the result agrees with bg_poly_roots to
-   rounding.  re0/im0 may be the same arrays as re/im.  *warm (may be NULL) is set to 1 when
-   the warm start was accepted, else 0. */
+   root, and a disk centred on the real axis a real root) and the last step is final to
+   rounding (about 2 eps relative, by the cubic convergence of the step); otherwise, and when
+   a[N] == 0, the polynomial is even or re0/im0 are not a valid conjugate-symmetric set, solved
+   by bg_poly_roots.  Either way the result agrees with bg_poly_roots to rounding.  re0/im0 may
+   be the same arrays as re/im.  *warm (may be NULL) is set to 1 when the warm start was
+   accepted, else 0. */
 int bg_poly_roots_warm(int degree, const double *a, const double *re0, const double *im0,
                        double *re, double *im, int *warm);
 
-/* Aberth-Ehrlich sweeps a warm start may take before it falls back to the cold solver. */
-#define BG_POLY_WARM_SWEEPS 8
+/* Aberth-Ehrlich passes a warm start may take before it falls back to the cold solver. */
+#define BG_POLY_WARM_PASSES 4
 
 /* n polynomials a (n, degree + 1), row-major, each solved by bg_poly_roots: roots interleaved
    into z (n, degree, 2).  status (n, may be NULL) gets each row's code; returns BG_STATUS_OK,

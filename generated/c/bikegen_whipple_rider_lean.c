@@ -25810,41 +25810,69 @@ int bg_whipple_rider_lean_charpoly_grid(int64_t ndesigns, const double *coef, in
     return BG_OK;
 }
 
+/* The start for the roots at speed v from those at the last speeds (re, im at v1; re1, im1 at
+   v2; re2, im2 at v3; have of them, at most 3): the quadratic through the last three (the line
+   through the last two when have == 2) where their real and complex roots sit at the same
+   places (pairs then stay conjugate: the same operations on a pair's equal real parts and
+   opposite imaginary parts), else the last roots. */
+static void bg_warm_start(int have, double v, double v1, double v2, double v3, const double *re,
+                          const double *im, const double *re1, const double *im1,
+                          const double *re2, const double *im2, double *sr, double *si)
+{
+    double h1 = v1 - v2, h2 = v2 - v3, g1 = 0.0, g2 = 0.0;
+    int j, same = 1;
+    for (j = 0; j < DEGREE; ++j) same &= (im[j] == 0.0) == (im1[j] == 0.0);
+    if (same && h1 != 0.0) {
+        /* Newton form: z1 + (v - v1) [z1, z2] + (v - v1)(v - v2) [z1, z2, z3]
+           = z1 + g1 (z1 - z2) - g2 (z2 - z3) */
+        g1 = (v - v1) / h1;
+        if (have >= 3 && h2 != 0.0 && v1 != v3) {
+            for (j = 0; j < DEGREE; ++j) same &= (im1[j] == 0.0) == (im2[j] == 0.0);
+            if (same) {
+                double b = (v - v1) * (v - v2) / (v1 - v3);
+                g1 += b / h1;
+                g2 = b / h2;
+            }
+        }
+    }
+    for (j = 0; j < DEGREE; ++j) {
+        sr[j] = re[j] + g1 * (re[j] - re1[j]) - g2 * (re1[j] - re2[j]);
+        si[j] = im[j] + g1 * (im[j] - im1[j]) - g2 * (im1[j] - im2[j]);
+    }
+}
+
 int bg_whipple_rider_lean_eigenvalues_grid(int64_t ndesigns, const double *coef, int64_t nv, const double *v,
                                 int64_t first, int64_t count, double *out)
 {
     int64_t i;
-    double a[DEGREE + 1], re[DEGREE], im[DEGREE], re1[DEGREE], im1[DEGREE], sr[DEGREE],
-        si[DEGREE];
+    double a[DEGREE + 1], re[DEGREE], im[DEGREE], re1[DEGREE], im1[DEGREE], re2[DEGREE],
+        im2[DEGREE], sr[DEGREE], si[DEGREE];
     int have = 0, j;
     int rc = bg_check_grid(ndesigns, coef, NCOEF, 0, nv, v, first, count);
     if (rc != BG_OK || count == 0) return rc;
     if (out == NULL) return BG_ERR_NULL;
+    for (j = 0; j < DEGREE; ++j) re1[j] = im1[j] = re2[j] = im2[j] = 0.0;
     {
         int64_t d = first / nv, k = first % nv;
         const double *c = coef + d * NCOEF;
         for (i = 0; i < count; ++i) {
             if (k % BG_WHIPPLE_RIDER_LEAN_WARM_RUN == 0) have = 0;   /* fixed cold restarts */
             bg_polynomial(c, v[k], a);
-            if (have >= 2) {
-                /* start on the line through the roots at the last two speeds (re, im at
-                   v[k - 1]; re1, im1 at v[k - 2]) when their real and complex roots sit at the
-                   same places (pairs then stay conjugate), else at the last roots */
-                double h = v[k - 1] - v[k - 2], t = h != 0.0 ? (v[k] - v[k - 1]) / h : 0.0;
-                int same = 1;
-                for (j = 0; j < DEGREE; ++j) same &= (im[j] == 0.0) == (im1[j] == 0.0);
-                if (!same) t = 0.0;
+            if (have >= 2)
+                bg_warm_start(have, v[k], v[k - 1], v[k - 2], have >= 3 ? v[k - 3] : 0.0, re,
+                              im, re1, im1, re2, im2, sr, si);
+            else if (have == 1)
                 for (j = 0; j < DEGREE; ++j) {
-                    sr[j] = re[j] + (re[j] - re1[j]) * t;
-                    si[j] = im[j] + (im[j] - im1[j]) * t;
+                    sr[j] = re[j];
+                    si[j] = im[j];
                 }
-            }
             for (j = 0; j < DEGREE; ++j) {
+                re2[j] = re1[j];
+                im2[j] = im1[j];
                 re1[j] = re[j];
                 im1[j] = im[j];
             }
-            rc = have >= 2 ? bg_poly_roots_warm(DEGREE, a, sr, si, re, im, NULL)
-               : have ? bg_poly_roots_warm(DEGREE, a, re1, im1, re, im, NULL)
+            rc = have ? bg_poly_roots_warm(DEGREE, a, sr, si, re, im, NULL)
                       : bg_poly_roots(DEGREE, a, re, im);
             if (rc != 0) return BG_ERR_DOMAIN;
             ++have;
