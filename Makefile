@@ -93,7 +93,8 @@ clean:
 # and csrc/ (an archive of their objects, so each program takes the files it uses). Each program
 # is built twice from this one list: o2 (-O2; run by test-c, and under valgrind memcheck by
 # sanitize) and san (AddressSanitizer + UBSan, -O1; run by sanitize). The programs in
-# C_REFERENCE read the benchmark reference written by tests/c/reference_input.py on stdin.
+# C_REFERENCE read the benchmark reference written by tests/c/reference_input.py on stdin,
+# test_whipple_rider_lean the leaning rider's written by tests/c/rider_lean_input.py.
 C_PROGRAMS  := $(sort $(basename $(notdir $(wildcard tests/c/*.c examples/c/*.c))))
 C_REFERENCE := test_whipple test_whipple_nonlinear test_whipple_sensitivity
 C_LIB_SRC   := $(wildcard generated/c/*.c csrc/*.c)
@@ -121,8 +122,13 @@ $(foreach b,$(C_BUILDS),$(eval $(call c_build,$(b))))
 # (kept: make would delete these intermediate files of the chains above)
 .SECONDARY: $(foreach b,$(C_BUILDS),$(C_PROGRAMS:%=$(BUILD)/$(b)/%.o) $(C_PROGRAMS:%=$(BUILD)/$(b)/bin/%))
 
+# the script that writes each program's input (the leaning rider's: BicycleParameters' matrices
+# and their eigenvalues by mpmath)
+$(foreach p,$(C_REFERENCE),$(eval C_INPUT_$(p) := tests/c/reference_input.py))
+C_INPUT_test_whipple_rider_lean := tests/c/rider_lean_input.py
+
 # `$(call reference,program)`: the pipe that feeds a program its input, if it reads any
-reference = $(if $(filter $(1),$(C_REFERENCE)),$(PY) tests/c/reference_input.py |)
+reference = $(if $(C_INPUT_$(1)),$(PY) $(C_INPUT_$(1)) |)
 
 run-%: $(STAMP) $(BUILD)/o2/bin/%
 	$(call reference,$*) $(BUILD)/o2/bin/$*

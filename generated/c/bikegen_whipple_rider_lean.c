@@ -25835,9 +25835,16 @@ static void bg_warm_start(int have, double v, double v1, double v2, double v3, c
             }
         }
     }
-    for (j = 0; j < DEGREE; ++j) {
-        sr[j] = re[j] + g1 * (re[j] - re1[j]) - g2 * (re1[j] - re2[j]);
-        si[j] = im[j] + g1 * (im[j] - im1[j]) - g2 * (im1[j] - im2[j]);
+    if (g2 != 0.0) {
+        for (j = 0; j < DEGREE; ++j) {
+            sr[j] = re[j] + g1 * (re[j] - re1[j]) - g2 * (re1[j] - re2[j]);
+            si[j] = im[j] + g1 * (im[j] - im1[j]) - g2 * (im1[j] - im2[j]);
+        }
+    } else {                                    /* re2, im2 not read: not yet set */
+        for (j = 0; j < DEGREE; ++j) {
+            sr[j] = re[j] + g1 * (re[j] - re1[j]);
+            si[j] = im[j] + g1 * (im[j] - im1[j]);
+        }
     }
 }
 
@@ -25851,7 +25858,7 @@ int bg_whipple_rider_lean_eigenvalues_grid(int64_t ndesigns, const double *coef,
     int rc = bg_check_grid(ndesigns, coef, NCOEF, 0, nv, v, first, count);
     if (rc != BG_OK || count == 0) return rc;
     if (out == NULL) return BG_ERR_NULL;
-    for (j = 0; j < DEGREE; ++j) re1[j] = im1[j] = re2[j] = im2[j] = 0.0;
+    for (j = 0; j < DEGREE; ++j) re[j] = im[j] = re1[j] = im1[j] = re2[j] = im2[j] = 0.0;
     {
         int64_t d = first / nv, k = first % nv;
         const double *c = coef + d * NCOEF;
