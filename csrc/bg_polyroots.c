@@ -572,7 +572,7 @@ static int bg_pr_warm_pass_(const bg_pr_poly_ *P, bg_pr_set_ *R)
     double wr[BG_PR_N], wi[BG_PR_N], wa[BG_PR_N], sep[BG_PR_N], rad[BG_PR_N];
     double radmax = 0.0, total = 0.0, b0 = P->ab[0];
     for (i = 0; i < nr; ++i) {
-        double x = R->xr[i], p, dp, s, S = 0.0, prod = b0, sp = INFINITY, N;
+        double x = R->xr[i], p, dp, s, S = 0.0, prod = b0, sp = INFINITY;
         p = bg_pr_comp_real_(P->b, d, x, &dp, &s);
         for (j = 0; j < nr; ++j) {
             double dx = x - R->xr[j];
@@ -588,8 +588,7 @@ static int bg_pr_warm_pass_(const bg_pr_poly_ *P, bg_pr_set_ *R)
             sp = BG_PR_MIN_(sp, BG_PR_MAX_(fabs(dx), v));
         }
         rad[i] = d * (fabs(p) + bg_pr_stop_(P, s)) / fabs(prod);
-        N = p / dp;
-        wr[i] = N / (1.0 - N * S);
+        wr[i] = p / (dp - p * S);                   /* N / (1 - N S), N = p / p' */
         wi[i] = 0.0;
         wa[i] = fabs(wr[i]);
         sep[i] = sp;
@@ -597,7 +596,7 @@ static int bg_pr_warm_pass_(const bg_pr_poly_ *P, bg_pr_set_ *R)
     }
     for (i = 0; i < nc; ++i) {
         double x = R->cu[i], y = R->cv[i], pz[2], dz[2], s, Sr = 0.0, Si = -0.5 / y;
-        double pr = 0.0, pi = 2.0 * y * b0, sp = 2.0 * y, Nr, Ni, qr, qi, t;
+        double pr = 0.0, pi = 2.0 * y * b0, sp = 2.0 * y, qr, qi, t;
         bg_pr_comp_pair_(P->b, d, x, y, pz, dz, &s);
         for (j = 0; j < nr; ++j) {              /* 1 / (z - x_j); prod (z - x_j) */
             double dx = x - R->xr[j], den = 1.0 / (dx * dx + y * y);
@@ -609,14 +608,14 @@ static int bg_pr_warm_pass_(const bg_pr_poly_ *P, bg_pr_set_ *R)
             sp = BG_PR_MIN_(sp, BG_PR_MAX_(fabs(dx), y));
         }
         for (j = 0; j < nc; ++j) {              /* 2 (z - u) / ((z - u)^2 + v^2); its product */
-            double dx, er, ei, fr, fi;
+            double dx, er, ei, q;
             if (j == i) continue;
             dx = x - R->cu[j];
             er = dx * dx - y * y + R->cv[j] * R->cv[j];
             ei = 2.0 * dx * y;
-            bg_pr_cdiv_(2.0 * dx, 2.0 * y, er, ei, &fr, &fi);
-            Sr += fr;
-            Si += fi;
+            q = 2.0 / (er * er + ei * ei);         /* no overflow: |t| < 4 */
+            Sr += (dx * er + y * ei) * q;
+            Si += (y * er - dx * ei) * q;
             t = pr * er - pi * ei;
             pi = pr * ei + pi * er;
             pr = t;
@@ -624,10 +623,10 @@ static int bg_pr_warm_pass_(const bg_pr_poly_ *P, bg_pr_set_ *R)
         }
         rad[nr + i] = d * (bg_pr_norm1_(pz[0], pz[1]) + bg_pr_stop_(P, s)) /
                       sqrt(pr * pr + pi * pi);
-        bg_pr_cdiv_(pz[0], pz[1], dz[0], dz[1], &Nr, &Ni);
-        qr = 1.0 - (Nr * Sr - Ni * Si);
-        qi = -(Nr * Si + Ni * Sr);
-        bg_pr_cdiv_(Nr, Ni, qr, qi, &wr[nr + i], &wi[nr + i]);
+        /* W = N / (1 - N S) = p / (p' - p S) */
+        qr = dz[0] - (pz[0] * Sr - pz[1] * Si);
+        qi = dz[1] - (pz[0] * Si + pz[1] * Sr);
+        bg_pr_cdiv_(pz[0], pz[1], qr, qi, &wr[nr + i], &wi[nr + i]);
         wa[nr + i] = bg_pr_norm1_(wr[nr + i], wi[nr + i]);
         sep[nr + i] = sp;
         total += 2.0 * wa[nr + i];                  /* the pair's two members */
