@@ -17,7 +17,7 @@ pytest.importorskip("starlette")
 pytest.importorskip("uvicorn")
 pytest.importorskip("plotly")
 
-from bikegen import bicycles, explore, modes, riders, whipple  # noqa: E402
+from bikegen import bicycles, explore, riders, whipple  # noqa: E402
 from bikegen.explore import api  # noqa: E402
 from test_explore import decode, fetch, post, server  # noqa: E402,F401  (the fixture)
 
@@ -189,7 +189,7 @@ def test_solves_wait_on_their_own_worker_and_too_many_are_refused(own_server, mo
     for c in (0.06, 0.08, 0.1):
         status, d = post(addr, "/api/eig", {"parameters": dict(p, c=c)})
         assert status == 200
-        want = modes.track(whipple.eigenvalues(dict(p, c=c), v))
+        want = whipple.modes(dict(p, c=c), v)[0]
         assert np.array_equal(decode(d["re"]) + 1j * decode(d["im"]), want)
     assert not any(answers)                                   # the solves still wait
     release.set()

@@ -16,7 +16,7 @@ pytest.importorskip("starlette")
 pytest.importorskip("uvicorn")
 pytest.importorskip("plotly")
 
-from bikegen import bicycles, modes, riders, whipple  # noqa: E402
+from bikegen import bicycles, riders, whipple  # noqa: E402
 from bikegen import whipple_nonlinear as wn  # noqa: E402
 from test_explore import decode, fetch, post, server  # noqa: E402,F401  (the fixture)
 
@@ -54,7 +54,7 @@ def test_figures_of_a_bicycle_with_its_rider_equal_the_python_api(server, bike, 
     body = {"parameters": p, "rider": r, "bike": bike}
     status, d = post(server, "/api/eig", dict(body, speeds=[0.0, 10.0, 1000]))
     assert status == 200
-    eig = modes.track(whipple.eigenvalues(want, np.linspace(0.0, 10.0, 1000)))
+    eig = whipple.modes(want, np.linspace(0.0, 10.0, 1000))[0]
     assert np.array_equal(decode(d["re"]) + 1j * decode(d["im"]), eig)            # bit for bit
     b = whipple.boundaries(want)
     assert d["boundaries"]["weave"] == [x for x in b["weave"] if np.isfinite(x)]
@@ -138,8 +138,7 @@ def test_an_uploaded_rider_file_is_read_as_bikegen_riders_reads_it(server, tmp_p
     d = json.loads(body)
     assert d["parameters"] == riders.load(src) and d["name"] == "JasonRigidBenchmark.txt"
     p = bicycles.load("rigid")
-    want = modes.track(whipple.eigenvalues(riders.bicycle_with_rider("rigid", src),
-                                           np.linspace(0, 10, 50)))
+    want = whipple.modes(riders.bicycle_with_rider("rigid", src), np.linspace(0, 10, 50))[0]
     got = post(server, "/api/eig", {"parameters": p, "rider": d["parameters"],
                                     "speeds": [0, 10, 50]})[1]
     assert np.array_equal(decode(got["re"]) + 1j * decode(got["im"]), want)
