@@ -132,10 +132,9 @@ def test_state_model(ledger):
 
 
 def test_linearization(ledger):
-    verdicts(ledger, **{"paper:(11)": "holds", "paper:(12)": "typo", "paper:(13)": "holds",
+    verdicts(ledger, **{"paper:(11)": "holds", "paper:(13)": "holds",
                         "paper:(14)": "holds", "paper:(15)": "holds", "paper:A.a3": "holds",
-                        "paper:A.a4": "holds", "paper:A.matrix": "typo",
-                        "paper:rocking-equilibrium": "holds"})
+                        "paper:A.a4": "holds", "paper:rocking-equilibrium": "holds"})
     # the printed coefficients, numerically, against the kernels' AD Jacobians
     p = nominal()
     phi_e, v_e = 0.4, 0.3
@@ -152,6 +151,132 @@ def test_linearization(ledger):
     np.testing.assert_allclose(B[1], [b1p, b2p], rtol=1e-12)
     assert A[2, 2] == -1 / p["tau1"] and A[3, 3] == -1 / p["tau2"]   # not swapped
     assert np.max(np.linalg.eigvals(A).real) > 3.0                     # unstable tilt
+
+
+def _parts(ledger, id_):
+    return [q.verdict for q in ledger[id_].parts]
+
+
+def _jacobians_from_eq7_and_eq8():
+    """An independent derivation of the linearization: f of (9a) written out from (7) and the
+    motor models (8) by hand (not derive.models.plant), differentiated by SymPy at a steady
+    point with the inputs holding phi_e, v_re."""
+    M, a, b, l, g, J, c1, c2, t1, t2 = model.SYMBOLS
+    th, thd, ph, v, u1, u2 = sp.symbols("theta thetadot phi v u1 u2", real=True)
+    phd, vd = (c1 * u1 - ph) / t1, (c2 * u2 - v) / t2
+    dvtan = vd * sp.tan(ph) + v * phd / sp.cos(ph)**2            # d(v_r tan(phi))/dt
+    f = sp.Matrix([thd,
+                   M * g * l / J * sp.sin(th)
+                   + M * l / J * (v**2 / b * sp.tan(ph) + a / b * dvtan) * sp.cos(th),
+                   phd, vd])
+    at = {th: R.theta_e, thd: 0, ph: R.phi_e, v: R.v_re, u1: R.phi_e / c1, u2: R.v_re / c2}
+    A = sp.simplify(f.jacobian([th, thd, ph, v]).subs(at))
+    B = sp.simplify(f.jacobian([u1, u2]).subs(at))
+    return A, B
+
+
+def _zero(e):
+    return sp.simplify(sp.expand_trig(sp.simplify(e))) == 0
+
+
+def _siso_zeros_and_residues(A, b):
+    """Delta theta / Delta u of x' = A x + b u, theta = x[0]: its finite zeros (the generalized
+    eigenvalues of the Rosenbrock pencil) and the residue at each eigenvalue of A (distinct
+    eigenvalues; right and left eigenvectors), keyed by the eigenvalue rounded to 9 digits: a
+    pole the input cannot reach has residue 0."""
+    import scipy.linalg
+    n = len(A)
+    c = np.eye(n)[0]
+    pencil = np.block([[A, b[:, None]], [c[None, :], np.zeros((1, 1))]])
+    w = scipy.linalg.eigvals(pencil, np.diag([1.0] * n + [0.0]))
+    zeros = np.sort(w[np.isfinite(w)].real)
+    lam, left, right = scipy.linalg.eig(A, left=True, right=True)
+    res = {round(float(lam[i].real), 9): complex((c @ right[:, i]) * (left[:, i].conj() @ b)
+                                                 / (left[:, i].conj() @ right[:, i]))
+           for i in range(n)}
+    return zeros, res
+
+
+def test_linearization_matrices(ledger):
+    """(12) and the Appendix state equation, part by part, against the Jacobians of (7) with (8)
+    derived here, and numerically against the kernels' AD Jacobians with tau1 != tau2."""
+    verdicts(ledger, **{"paper:(12)": "typo", "paper:A.matrix": "typo"})
+    assert _parts(ledger, "paper:(12)") == ["holds", "typo", "typo"]
+    assert _parts(ledger, "paper:A.matrix") == ["holds", "typo", "notation"]
+    A, B = _jacobians_from_eq7_and_eq8()
+    tau1, tau2, c1, c2 = model.tau1, model.tau2, model.c1, model.c2
+    # (12), the printed rows: the f2 row by name and J(u_e)'s motor rows hold
+    Jx, Ju = R.eq12()
+    a_ = sp.symbols("a1 a2 a3 a4")
+    bp = sp.symbols("b1p b2p")
+    named = dict(zip(a_ + bp, list(A[1, :]) + list(B[1, :])))
+    assert all(_zero(e) for e in Jx[0, :].subs(named) - A[1, :])
+    assert A[1, 1] == 0                                          # a2 = 0
+    assert Ju[1:, :] == B[2:, :]
+    # (12), the missing row: the Jacobian's first row is [0 1 0 0] / [0 0], and it carries the
+    # tilt's poles +-sqrt(a1): without it det(sI - A) = s^2 (s + 1/tau1)(s + 1/tau2)
+    assert (Jx.shape, Ju.shape, A.shape, B.shape) == ((3, 4), (3, 2), (4, 4), (4, 2))
+    assert list(A[0, :]) == [0, 1, 0, 0] and list(B[0, :]) == [0, 0]
+    s = R.s
+    a1 = A[1, 0]
+    assert _zero((s * sp.eye(4) - A).det() - (s**2 - a1) * (s + 1 / tau1) * (s + 1 / tau2))
+    dropped = sp.Matrix(A)
+    dropped[0, :] = sp.zeros(1, 4)
+    assert _zero((s * sp.eye(4) - dropped).det() - s**2 * (s + 1 / tau1) * (s + 1 / tau2))
+    note12 = {q.what: q.why for q in ledger["paper:(12)"].parts}
+    missing = next(w for k, w in note12.items() if "missing" in k)
+    assert "[0 1 0 0]" in missing and "+-3.132 1/s" in missing
+    # (12), the time constants: the printed motor rows are the Jacobian's with tau1, tau2
+    # swapped, differing by 1/tau1 - 1/tau2
+    swap = {tau1: tau2, tau2: tau1}
+    assert Jx[1:, :] != A[2:, :] and Jx[1:, :].subs(swap, simultaneous=True) == A[2:, :]
+    assert _zero(Jx[1, 2] - A[2, 2] - (1 / tau1 - 1 / tau2))
+    # numerically, on the generated kernels with tau1 = 0.05 s, tau2 = 0.2 s
+    p = dict(nominal(), tau2=0.2)
+    phi_e, v_e = 0.4, 0.3
+    th_e = -math.atan(v_e**2 * math.tan(phi_e) / (p["b"] * p["g"]))
+    An, Bn = plant.jacobians(np.array([th_e, 0, phi_e, v_e]),
+                             np.array([phi_e / p["c1"], v_e / p["c2"]]), p)
+    assert np.array_equal(An[2:, 2:], np.diag([-20.0, -5.0]))       # -1/tau1, -1/tau2
+    Jx_num = np.array(Jx[1:, :].subs({tau1: p["tau1"], tau2: p["tau2"]}), dtype=float)
+    assert np.abs(Jx_num - An[2:, :]).max() == 15.0                  # printed: -5, -20
+    # the Appendix: rows 1, 2 of A and B's motor rows hold; A's motor rows are swapped
+    Aa, Ba = R.appendix_matrix()
+    a1s, a3s, a4s, b1s, b2s = sp.symbols("a1 a3 a4 b1 b2")
+    sub = {a1s: A[1, 0], a3s: A[1, 2], a4s: A[1, 3], b1s: B[1, 0], b2s: B[1, 1]}
+    assert all(_zero(e) for e in Aa[:2, :].subs(sub) - A[:2, :])
+    assert Ba[[0, 2, 3], :] == B[[0, 2, 3], :]
+    assert Aa[2:, :].subs(swap, simultaneous=True) == A[2:, :] and Aa[2:, :] != A[2:, :]
+    # ... which changes Delta theta / Delta U1 (pole -1/tau2, zero moved by 1/tau1 - 1/tau2) on
+    # the kernels at tau2 = 0.2 s (python-control), though not the characteristic polynomial
+    fix = {tau1: p["tau1"], tau2: p["tau2"], R.theta_e: th_e, R.phi_e: phi_e, R.v_re: v_e}
+    fix.update({model.BY_NAME[k]: v for k, v in p.items() if k not in ("tau1", "tau2")})
+    A_pr = np.array(Aa.subs(sub).subs(fix), dtype=float)
+    B_pr = np.array(Ba.subs(sub).subs(fix), dtype=float)
+    np.testing.assert_allclose(A_pr[:2], An[:2], rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(B_pr, Bn, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(np.sort(np.linalg.eigvals(A_pr).real),
+                               np.sort(np.linalg.eigvals(An).real), rtol=1e-12)
+    z_k, r_k = _siso_zeros_and_residues(An, Bn[:, 0])
+    z_p, r_p = _siso_zeros_and_residues(A_pr, B_pr[:, 0])
+    assert abs(r_k[-20.0]) > 1e-3 and abs(r_k[-5.0]) < 1e-12      # the kernels: pole -1/tau1
+    assert abs(r_p[-5.0]) > 1e-3 and abs(r_p[-20.0]) < 1e-12      # printed: pole -1/tau2
+    # zeros: z1 = v_re/a, or moved by 1/tau2 - 1/tau1 (each beside the unreachable motor mode,
+    # which cancels against its pole)
+    np.testing.assert_allclose(z_k, np.sort([-v_e / p["a"], -5.0]), rtol=1e-9)
+    np.testing.assert_allclose(z_p, np.sort([-v_e / p["a"] - 1 / p["tau2"] + 1 / p["tau1"],
+                                             -20.0]), rtol=1e-9)
+    # the b_i of B are the Jacobian entries b1', b2' (14), (15); the text's scaled
+    # b_i = tau_i b_i'/c_i would be off by c1/tau1 = 1.6 and c2/tau2 = 14 (nominal)
+    q = nominal()
+    An, Bn = plant.jacobians(np.array([th_e, 0, phi_e, v_e]),
+                             np.array([phi_e / q["c1"], v_e / q["c2"]]), q)
+    w2, mu = q["M"] * q["g"] * q["l"] / q["J"], q["a"] / (q["b"] * q["g"])
+    b1p = mu * w2 * v_e / math.cos(phi_e)**2 * q["c1"] / q["tau1"] * math.cos(th_e)
+    b2p = mu * w2 * q["c2"] / q["tau2"] * math.cos(th_e) * math.tan(phi_e)
+    np.testing.assert_allclose(Bn[1], [b1p, b2p], rtol=1e-12)
+    scaled = np.array([q["tau1"] / q["c1"] * b1p, q["tau2"] / q["c2"] * b2p])
+    np.testing.assert_allclose(Bn[1] / scaled, [1.6, 14.0], rtol=1e-12)
 
 
 def test_transfer_functions(ledger):
@@ -297,7 +422,7 @@ def test_fig8_constant_reference(ledger):
 
 def test_sec5_equations(ledger):
     verdicts(ledger, **{"paper:(25)": "needs-assumption", "paper:(26)": "wrong",
-                        "paper:(27)": "holds", "paper:dipole": "typo"})
+                        "paper:(27)": "holds"})
     # DC gain of theta/u3 at v = 3 from the kernels: theta/phi = -v^2/(b g) (u3 = v phi)
     p = nominal()
     v = 3.0
@@ -308,6 +433,34 @@ def test_sec5_equations(ledger):
     assert abs(dc - v / 9) > 0.5                         # printed (26): +v/9
     z = control.ss2tf(ss[0, 0]).zeros()
     assert np.min(np.abs(z + v / p["a"])) < 1e-8 and np.min(np.abs(z - v / p["a"])) > 1  # -v/a
+
+
+def test_sec5_dipole(ledger):
+    """The dipole of Sec. 5, part by part, on the kernels at constant speed (python-control)
+    and on (27) as a transfer function."""
+    verdicts(ledger, **{"paper:dipole": "typo"})
+    assert _parts(ledger, "paper:dipole") == ["holds", "typo", "notation"]
+    p = nominal()
+    assert p["J"] == p["M"] * p["l"]**2                  # (25)'s pendulum, omega0 = sqrt(g/l)
+    for v in (-1.0, 1.0):
+        ss = plant.statespace(np.array([0, 0, 0, v]), np.array([0, v / p["c2"]]), p,
+                              outputs="theta")
+        tf = control.ss2tf(ss[0, 0])
+        poles, zeros = tf.poles().real, tf.zeros().real
+        # the pole: +sqrt(g/l) = 3.132 1/s, 3 as the paper rounds it
+        assert abs(poles.max() - math.sqrt(p["g"] / p["l"])) < 1e-9 and round(poles.max()) == 3
+        # the zero: -v/a (right half plane for v < 0), not the printed +v/a
+        assert np.min(np.abs(zeros + v / p["a"])) < 1e-8
+        assert np.min(np.abs(zeros - v / p["a"])) > 1
+        assert (np.max(zeros) > 0) == (v < 0)
+    # the zero -v_r/a reaches the pole 3 at v_r = -3 a
+    assert "v_r = -1.5 m/s" in {q.what: q.why for q in ledger["paper:dipole"].parts}[
+        "the zero s = v_re/a"]
+    # (27): zero -3 and pole -30, both stable: no right-half-plane dipole in the controller
+    k = 2.3
+    g27 = -k * (1 + control.tf("s") / 3) / (1 + control.tf("s") / 30)
+    np.testing.assert_allclose(g27.zeros().real, [-3.0], rtol=1e-12)
+    np.testing.assert_allclose(g27.poles().real, [-30.0], rtol=1e-12)
 
 
 def test_sec5_stability(ledger):

@@ -13,6 +13,7 @@ import sympy as sp
 from ...references import chidzonga_eitelberg as R
 from .common import (P, J, M, a, b, c1, c2, l, ph, s, tau1, tau2, th, thd, vr, all_zero,
                      equilibrium, is_zero, jacobians_at_equilibrium, paper_shorthand)
+from .. import Part
 from .ledger import adder, holds_if
 
 
@@ -63,18 +64,58 @@ def check_linearization():
     out["(15)"] = is_zero(R.eq15().subs(sh).subs(eqsub) - B[1, 1])
     Jx, Ju = R.eq12()
     out["(12) rows"] = Jx.shape[0] == A.shape[0]
+    # the one row (12) leaves out is the first, x1' = x2, in both matrices; the printed f2 row
+    # is the Jacobian's second (df2/dx_i, df2/dv_mi by name, a2 = 0)
+    a_, bp_ = sp.symbols("a1 a2 a3 a4"), sp.symbols("b1p b2p")
+    f2_row = dict(zip(a_ + bp_, list(A[1, :]) + list(B[1, :])))
+    out["(12) f2 rows"] = (all_zero(Jx[0, :].subs(f2_row) - A[1, :])
+                           and all_zero(Ju[0, :].subs(f2_row) - B[1, :]))
+    out["(12) missing row is x1' = x2"] = (Jx.shape == (3, 4) and Ju.shape == (3, 2)
+                                           and list(A[0, :]) == [0, 1, 0, 0]
+                                           and list(B[0, :]) == [0, 0])
+    # without that row (a zero row in its place) the tilt's poles +-sqrt(a1) are gone
+    # (a_i as symbols: the model's f2 row is [a1, 0, a3, a4])
+    a1_, a3_, a4_ = a_[0], a_[2], a_[3]
+    As = sp.Matrix(A)
+    As[1, :] = sp.Matrix([[a1_, 0, a3_, a4_]])
+    assert all_zero(As.subs({a1_: A[1, 0], a3_: A[1, 2], a4_: A[1, 3]}) - A)
+    dropped = sp.Matrix(As)
+    dropped[0, :] = sp.zeros(1, 4)
+    out["(12) charpoly"] = sp.factor((s * sp.eye(4) - As).det())
+    out["(12) charpoly without the row"] = sp.factor((s * sp.eye(4) - dropped).det())
     out["(12) Jx motor rows"] = Jx[1:, :] == A[2:, :]
     swap = {tau1: tau2, tau2: tau1}
     out["(12) Jx motor rows swapped"] = Jx[1:, :].subs(swap, simultaneous=True) == A[2:, :]
+    out["(12) motor rows printed - model"] = (Jx[1, 2] - A[2, 2], Jx[2, 3] - A[3, 3])
     out["(12) Ju motor rows"] = Ju[1:, :] == B[2:, :]
     Aa, Ba = R.appendix_matrix()
     a1_, a3_, a4_, b1_, b2_ = sp.symbols("a1 a3 a4 b1 b2")
     sub = {a1_: A[1, 0], a3_: A[1, 2], a4_: A[1, 3], b1_: B[1, 0], b2_: B[1, 1]}
     out["A.matrix as printed"] = all_zero(Aa.subs(sub) - A) and all_zero(Ba.subs(sub) - B)
-    swap = Aa.copy()
+    out["A.matrix rows 1, 2 and B's motor rows"] = (all_zero(Aa[:2, :].subs(sub) - A[:2, :])
+                                                    and all_zero(Ba[2:, :] - B[2:, :]))
+    swap = sp.Matrix(Aa)
     swap[2, 2], swap[3, 3] = Aa[3, 3], Aa[2, 2]
     out["A.matrix tau swapped back"] = all_zero(swap.subs(sub) - A) and \
         all_zero(Ba.subs(sub) - B)
+    # the printed A with its B (b_i the Jacobian entries): Delta theta / Delta U1 gets the
+    # pole -1/tau2 and the zero z1 + 1/tau2 - 1/tau1 instead of the Appendix's own -1/tau1, z1
+    g1 = sp.factor(((s * sp.eye(4) - Aa.subs(sub)).inv() * Ba.subs(sub))[0, 0])
+    g1_model = sp.factor(((s * sp.eye(4) - A).inv() * B)[0, 0])
+    out["A.matrix printed theta/U1 poles"] = sorted(sp.roots(sp.denom(g1), s), key=str)
+    out["A.matrix model theta/U1 poles"] = sorted(sp.roots(sp.denom(g1_model), s), key=str)
+    z_printed = sp.solve(sp.numer(g1), s)
+    z_model = sp.solve(sp.numer(g1_model), s)
+    out["A.matrix theta/U1 zeros"] = (z_printed, z_model)
+    out["A.matrix same charpoly"] = sp.expand((s * sp.eye(4) - Aa.subs(sub)).det()
+                                              - (s * sp.eye(4) - A).det()) == 0
+    # b1, b2 of B: the Jacobian entries b1', b2' (Sec. 3.2: "b_i, i = 1, 2 for J(u_e)"), not
+    # the scaled b_i = tau_i b_i' / c_i of the text under (15), which would change row 2 of B
+    # by the factors c_i / tau_i
+    b1s, b2s = R.b_scaled(B[1, 0], B[1, 1])
+    out["A.matrix B with the scaled b_i"] = all_zero(
+        Ba.subs({b1_: b1s, b2_: b2s}).subs(sub) - B)
+    out["A.matrix scaled b_i factors"] = (sp.simplify(B[1, 0] / b1s), sp.simplify(B[1, 1] / b2s))
     return out
 
 
@@ -140,6 +181,75 @@ def numbers(J_value=None, phi_e=sp.pi / 4):
     return {"omega0": float(omega0), "b2": float(b2), "b2/omega0^2": float(b2 / omega0**2)}
 
 
+def _parts_12(lin):
+    """The parts of (12): what holds, the missing row, the swapped time constants."""
+    d3, d4 = lin["(12) motor rows printed - model"]
+    missing = ("holds" if lin["(12) rows"] else
+               "typo" if lin["(12) missing row is x1' = x2"] else "wrong")
+    swapped = ("holds" if lin["(12) Jx motor rows"] else
+               "typo" if lin["(12) Jx motor rows swapped"] else "wrong")
+    return (
+        Part("the f2 rows (df2/dx_i, df2/dv_mi) and the motor rows of J(u_e)",
+             holds_if(lin["(12) f2 rows"] and lin["(12) Ju motor rows"]),
+             "the second rows of the model's Jacobians, and c1/tau1, c2/tau2 in the rows of "
+             "phi = x3 and v_r = x4"),
+        Part("the first row of both matrices, missing", missing,
+             "the Jacobian of f has four rows; the first, from x1' = x2, is [0 1 0 0] in J(x_e) "
+             "and [0 0] in J(u_e), and the printed 3 x 4 and 3 x 2 matrices leave it out, so "
+             "(11) has no equation for Delta x1 = Delta theta, its output: a changed matrix, not "
+             "a renaming. The row carries the tilt's instability: det(sI - J(x_e)) = "
+             f"{sp.sstr(lin['(12) charpoly'])} with it (poles +-sqrt(a1), "
+             f"+-{numbers()['omega0']:.3f} 1/s at the rocking point), "
+             f"{sp.sstr(lin['(12) charpoly without the row'])} with a zero row in its place. "
+             "The intent is clear: the Appendix prints the row"),
+        Part("the time constants of the motor rows of J(x_e) (-1/tau2 for phi, -1/tau1 for "
+             "v_r)", swapped,
+             "phi = x3 follows tau1 (x3' = -x3/tau1 + c1 v_m1/tau1, (8), (9b)) and v_r = x4 "
+             f"follows tau2: printed minus Jacobian is {sp.sstr(d3)} and {sp.sstr(d4)} on the "
+             "diagonal, zero only when tau1 = tau2 (the ledger's choice of 0.05 s for both, so "
+             "its numbers are unaffected); the paper's J(u_e) in the same equation, (16) and "
+             "the Appendix's transfer function have tau1 with phi: a swapped subscript, the "
+             "intent clear"),
+    )
+
+
+def _parts_appendix_matrix(lin):
+    """The parts of the Appendix state equation: what holds, the swapped time constants, the
+    b_i of B."""
+    zp, zm = lin["A.matrix theta/U1 zeros"]
+    pp = [sp.sstr(x) for x in lin["A.matrix printed theta/U1 poles"] if x.has(tau1, tau2)]
+    pm = [sp.sstr(x) for x in lin["A.matrix model theta/U1 poles"] if x.has(tau1, tau2)]
+    swapped = ("holds" if lin["A.matrix as printed"] else
+               "typo" if lin["A.matrix tau swapped back"] else "wrong")
+    f1, f2 = lin["A.matrix scaled b_i factors"]
+    nom = P.nominal_values()
+    b_i = ("holds" if lin["A.matrix as printed"] or lin["A.matrix B with the scaled b_i"] else
+           "notation" if lin["A.matrix tau swapped back"] else "wrong")
+    return (
+        Part("rows 1 and 2 of A ([0 1 0 0], [a1 0 a3 a4]) and rows 1, 3, 4 of B",
+             holds_if(lin["A.matrix rows 1, 2 and B's motor rows"]),
+             "the model's Jacobians, with a1 of (13) and a3, a4 of the Appendix"),
+        Part("the time constants of rows 3 and 4 of A (-1/tau2 for phi, -1/tau1 for v_r)",
+             swapped,
+             "swapped as in (12): the characteristic polynomial is "
+             f"{'unchanged' if lin['A.matrix same charpoly'] else 'changed'}, but the printed "
+             f"A with this B gives Delta theta/Delta U1 the motor pole {', '.join(pp)} instead "
+             f"of {', '.join(pm)} and its zero at s = {sp.sstr(zp[0]) if zp else 'none'} instead "
+             f"of s = {sp.sstr(zm[0]) if zm else 'none'} (z1 = v_re/a), contradicting the "
+             "Appendix's own transfer function 1/(s + 1/tau1) and z1 = 1/tau1 + c1 a3/(tau1 b1) "
+             "= v_re/a below it; equal only when tau1 = tau2: a swapped subscript, the intent "
+             "clear"),
+        Part("b1, b2 in row 2 of B", b_i,
+             "they are the Jacobian entries b1', b2' of (14), (15), as Sec. 3.2 first names the "
+             "coefficients of J(u_e) ('b_i, i = 1, 2'), and the Appendix's transfer function "
+             "and zeros use them so; the text under (15) redefines b_i = tau_i b_i'/c_i, under "
+             f"which row 2 of B would be off by the factors {sp.sstr(f1)}, {sp.sstr(f2)} "
+             f"({float(f1.subs(nom)):g} rad/(V s) and {float(f2.subs(nom)):g} m/(V s^2) at the "
+             "nominal values). The symbol deviates from the later definition; read as the coefficients "
+             "of J(u_e), the value is unchanged"),
+    )
+
+
 def claims():
     """The claims of Sec. 3 and of the Appendix, in ledger order."""
     C = []
@@ -182,20 +292,16 @@ def claims():
     add("paper:(11)", "Sec. 3.2, eq. (11)",
         "Delta x' = J(x_e) Delta x + J(u_e) Delta u, Delta y = [1 0 0 0] Delta x", "holds",
         test="test_linearization", note="Jacobian linearization with the tilt as output.")
-    v12 = ("holds" if lin["(12) rows"] and lin["(12) Jx motor rows"] and lin["(12) Ju motor rows"]
-           else "typo" if lin["(12) Jx motor rows swapped"] and lin["(12) Ju motor rows"]
-           else "wrong")
     add("paper:(12)", "Sec. 3.2, eq. (12)",
         "J(x_e) = [[df2/dx1 df2/dx2 df2/dx3 df2/dx4], [0 0 -1/tau2 0], [0 0 0 -1/tau1]], "
-        "J(u_e) = [[df2/dv_m1 df2/dv_m2], [c1/tau1 0], [0 c2/tau2]]", v12,
+        "J(u_e) = [[df2/dv_m1 df2/dv_m2], [c1/tau1 0], [0 c2/tau2]]", "",
         r"J(x_e) = \begin{bmatrix}0&1&0&0\\a_1&0&a_3&a_4\\0&0&-1/\tau_1&0\\0&0&0&-1/\tau_2"
         r"\end{bmatrix},\ J(u_e) = \begin{bmatrix}0&0\\b_1'&b_2'\\c_1/\tau_1&0\\0&c_2/\tau_2"
         r"\end{bmatrix}",
         "Matrix([[0,1,0,0],[a1,0,a3,a4],[0,0,-1/tau1,0],[0,0,0,-1/tau2]])",
-        "test_linearization",
-        "The row of x1' = x2 is missing from both matrices, and the time constants of the "
-        "motor rows of J(x_e) are swapped (phi = x3 has -1/tau1, v_r = x4 has -1/tau2, as J(u_e) "
-        "and the Appendix transfer function have them). a2 = df2/dx2 = 0.")
+        "test_linearization_matrices",
+        "Against the Jacobians of the model's f (symbolic). a2 = df2/dx2 = 0.",
+        parts=_parts_12(lin))
     add("paper:(13)", "Sec. 3.2, eq. (13)",
         "a1 = omega0^2 (c_theta_e - mu v_re^2 / a t_phi_e s_theta_e)", holds_if(lin["(13)"]),
         test="test_linearization", note="df2/dx1 of the model at the operating point "
@@ -225,18 +331,17 @@ def claims():
     add("paper:A.a4", "Appendix, a4",
         "a4 = mu omega0^2 (2 x4e/a - 1/tau2) tan x3e cos x1e", holds_if(lin["A.a4"]),
         test="test_linearization")
-    vA = ("holds" if lin["A.matrix as printed"] else
-          "typo" if lin["A.matrix tau swapped back"] else "wrong")
     add("paper:A.matrix", "Appendix, state equation",
         "A = [[0 1 0 0], [a1 0 a3 a4], [0 0 -1/tau2 0], [0 0 0 -1/tau1]], "
-        "B = [[0 0], [b1 b2], [c1/tau1 0], [0 c2/tau2]]", vA,
+        "B = [[0 0], [b1 b2], [c1/tau1 0], [0 c2/tau2]]", "",
         r"A = \begin{bmatrix}0&1&0&0\\a_1&0&a_3&a_4\\0&0&-1/\tau_1&0\\0&0&0&-1/\tau_2"
+        r"\end{bmatrix},\ B = \begin{bmatrix}0&0\\b_1'&b_2'\\c_1/\tau_1&0\\0&c_2/\tau_2"
         r"\end{bmatrix}",
         "Matrix([[0,1,0,0],[a1,0,a3,a4],[0,0,-1/tau1,0],[0,0,0,-1/tau2]])",
-        "test_linearization",
-        "The time constants of rows 3 and 4 are swapped, as in (12). In B, b1 and b2 stand for "
-        "the Jacobian entries b1', b2' of (14), (15) (not the scaled b_i of the text); the "
-        "Appendix's transfer function and zeros use them so.")
+        "test_linearization_matrices",
+        "Against the Jacobians of the model's f at the operating point (symbolic), a1, a3, a4 "
+        "as (13) and the Appendix.",
+        parts=_parts_appendix_matrix(lin))
     add("paper:A.transfer-function", "Appendix, Delta theta(s)",
         "Delta theta = b1 (s + z1)/(s^2 - a1) 1/(s + 1/tau1) Delta U1 + b2 (s + z2)/(s^2 - a1) "
         "1/(s + 1/tau2) Delta U2",

@@ -8,6 +8,7 @@ import sympy as sp
 
 from ...references import chidzonga_eitelberg as R
 from .common import P, J, M, a, b, g, is_zero, l, s, vr
+from .. import Part
 from .ledger import adder, holds_if
 from .simulations import sec5_simulation, sec5_speeds
 
@@ -40,8 +41,22 @@ def check_sec5():
     # dipole: RHP pole of (26) at omega0, zero at -v_r/a (RHP when v_r < 0)
     zero = out["(26) zero"][0]
     out["dipole zero"] = zero
+    out["dipole zero at v_re"] = zero.subs(vv, R.v_re)
+    out["dipole meets the pole at"] = float(sp.solve(zero - R.DIPOLE[0], vv)[0].subs(nom))
     out["dipole as printed"] = is_zero(zero - R.DIPOLE[1].subs(R.v_re, vv))
     out["dipole sign-fixed"] = is_zero(zero + R.DIPOLE[1].subs(R.v_re, vv))
+    # the pole: the right-half-plane pole of (26) as printed, and of the model's (26)
+    # (omega0 = sqrt(g/l) with J = M l^2), which the paper rounds to 3
+    poles_model = sp.solve(sp.denom(sp.together(model26)), s)
+    rhp_model = [p_ for p_ in poles_model if p_.is_positive]
+    out["dipole model pole"] = float(rhp_model[0].subs(nom)) if len(rhp_model) == 1 else None
+    out["dipole pole"] = (R.DIPOLE[0] in sp.solve(sp.denom(sp.together(printed26)), s)
+                          and out["dipole model pole"] is not None
+                          and round(out["dipole model pole"]) == R.DIPOLE[0])
+    # "From Eq. (27)": the controller's zero and pole are both in the left half plane
+    num27, den27 = sp.fraction(sp.together(R.eq27()))
+    out["(27) roots"] = (sp.solve(num27, s), sp.solve(den27, s))
+    out["(27) no RHP dipole"] = all(r_ < 0 for r_ in out["(27) roots"][0] + out["(27) roots"][1])
     # (27) cancels the stable pole of (26) (at -3 with omega0 rounded)
     out["(27) zero"] = sp.solve(sp.numer(sp.together(R.eq27())), s)
     out["(27)"] = out["(27) zero"] == [-3] and sp.solve(
@@ -78,14 +93,34 @@ def claims():
         note="A lead controller whose zero at -3 cancels the stable pole (1 + s/3) of (26); its "
              "sign restores the tilt with u3 = G_phi theta (lean right -> steer right) on the "
              "model's (26).")
+    z27, p27 = s5["(27) roots"]
     add("paper:dipole", "Sec. 5",
-        "From Eq. (27) the pole-zero dipole is at s = 3 and s = v_re/a",
-        "holds" if s5["dipole as printed"] else "typo" if s5["dipole sign-fixed"] else "wrong",
-        r"s = 3\ \text{and}\ s = -v_{re}/a\ \text{(from eq. (26))}", "-v_re/a",
-        "test_sec5_equations",
-        f"The zero of (26) is s = {s5['dipole zero']}; it is in the right half plane, next to "
-        "the pole s = 3, when v_r < 0, which is the paper's argument; the dipole is the "
-        "plant's (26), not the controller's (27).")
+        "From Eq. (27) the pole-zero dipole is at s = 3 and s = v_re/a", "",
+        r"\text{From eq. (26) the dipole is at } s = 3\ \text{and}\ s = -v_{re}/a", "-v_re/a",
+        "test_sec5_dipole",
+        "The dipole of the plant (26) at constant speed v_r = v_re, against the model's (26) "
+        "(symbolic); it is a right-half-plane pair when v_r < 0, the paper's argument.",
+        parts=(
+            Part("the pole s = 3", holds_if(s5["dipole pole"]),
+                 "the right-half-plane pole of (26), 1 - s/3 = 0; the model's is omega0 = "
+                 f"sqrt(g/l) = {s5['dipole model pole']:.3f} 1/s (J = M l^2), which the paper "
+                 "rounds to 3 throughout (paper:omega0)"),
+            Part("the zero s = v_re/a",
+                 "holds" if s5["dipole as printed"] else
+                 "typo" if s5["dipole sign-fixed"] else "wrong",
+                 f"the zero of the model's (26) is s = {s5['dipole zero at v_re']}"
+                 f"{' (of the printed (26) too, 1 + s a/v_r = 0)' if s5['(26) same zero'] else ''}"
+                 ": a changed sign. As printed the zero would be in the right half plane for "
+                 "v_r > 0, not for the v_r < 0 of the sentence it explains; the zero -v_re/a is, "
+                 f"and it meets the pole 3 at v_r = {s5['dipole meets the pole at']:g} m/s. The "
+                 "intent is clear from that sentence"),
+            Part("'From Eq. (27)'",
+                 "notation" if (s5["(27) no RHP dipole"] and s5["dipole pole"]) else "wrong",
+                 f"(27), the controller, has its zero at s = {', '.join(map(str, z27))} and its "
+                 f"pole at s = {', '.join(map(str, p27))}, both in the left half plane: it has no "
+                 "right-half-plane dipole; the printed locations are those of the plant (26), "
+                 "so the reference names the wrong equation while the values it gives are "
+                 "(26)'s, unchanged")))
     spd = sec5_speeds()
     v_sim, st_sim = sec5_simulation()
     stable_all_positive = len(spd) == 1 and spd[0][0] < 0.01 and spd[0][1] > 100
