@@ -3,7 +3,9 @@ run on the same points; prints medians, min-max and ratios. No assertions: numbe
 
 Peers (the optional `bench` extra): numpy (batched eigvals of prebuilt 4 x 4 state matrices),
 BicycleParameters (its Meijaard2007Model), pydy (a Whipple model written with pydy's API, as in
-its Carvallo-Whipple example, with pydy's Cython code generator) when the nonlinear kernels exist.
+its Carvallo-Whipple example, with pydy's Cython code generator) when the nonlinear kernels exist,
+a numpy Monte Carlo and the ``uncertainties`` package for the uncertainty propagation
+(bench/uncertainty.py).
 """
 
 import argparse
@@ -558,7 +560,7 @@ def main(argv=None):
     rider_lean_sweep(table, args.quick)
     calls(table)
     plant_calls(table)
-    extra = [m for m in ("nonlinear", "polyroots", "explore")
+    extra = [m for m in ("nonlinear", "polyroots", "uncertainty", "explore")
              if (ROOT / "bench" / f"{m}.py").exists()]
     for name in extra:
         __import__(f"bench.{name}", fromlist=["run"]).run(table, args.quick)
