@@ -56,8 +56,12 @@ derive-check: $(STAMP)
 	rm -rf build/expressions
 	$(PY) -m derive.codegen --check
 
-# the suite on every CPU; the tests that share a derivation run on one worker (xdist groups)
-test-py: lib
+# the suite on every CPU; the tests that share a derivation run on one worker (xdist groups).
+# First the expression stage of make derive (from scratch when derive/ changed or on a fresh
+# clone; nothing when the cache is current, as after make derive or CI's derive-check): the
+# suite's stale check renders generated/ from those expressions and the claims tests take the
+# ledger's rows from them, so one make test derives everything once
+test-py: lib $(EXPR_STAMP)
 	$(PY) -m pytest -q -n auto --dist loadgroup -m "not browser"
 
 # the explorer in headless Chromium (Debian's chromium and chromium-driver must be installed:

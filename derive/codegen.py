@@ -179,6 +179,15 @@ def _load_cached(name, key):
     return None
 
 
+def cached_claims(key=None):
+    """The claims ledger's rows (:class:`derive.claims.Claim`) from the expression cache when
+    it holds them under the current derivation key -- derived from scratch by ``make derive``,
+    ``make derive-check`` or ``make test``'s first stage, from these very bytes of derive/ --
+    else None (the caller then computes them)."""
+    cached = _load_cached(CLAIMS, key or derivation_key())
+    return None if cached is None else list(cached["files"]["CLAIMS.md"][1]["claims"])
+
+
 def expressions(name, key=None, use_cache=True):
     """Stage 1 for target ``name``: {files, sources, spec, model_spec} (see
     :func:`_derive_target`), from the cache when its key matches, else derived (and cached

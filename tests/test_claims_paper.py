@@ -33,7 +33,14 @@ pytestmark = pytest.mark.xdist_group("paper")
 
 @pytest.fixture(scope="module")
 def ledger():
-    return {c.id: c for c in paper.claims()}
+    """The paper's rows: from the expression cache when it holds the ledger under the current
+    derivation key (make test derives it first, as make derive does: computed once per run),
+    else computed here."""
+    from derive import codegen
+    rows = codegen.cached_claims()
+    if rows is None:
+        return {c.id: c for c in paper.claims()}
+    return {c.id: c for c in rows if c.id.startswith("paper:")}
 
 
 def verdicts(ledger, **want):
@@ -371,16 +378,21 @@ def test_fig8_claims(ledger):
     res = rocking.simulate_rocking(np.array([0.05, 0.0999, 0.4, 1.0]), nominal(), record=False)
     assert res["stable"].tolist() == [True, True, False, False]
     assert res["peak"][0] < 0.01                         # |theta| < 0.6 deg at A = 0.05
-    # the loss of stability with the generated kernels, against the ledger's CasADi run
+    # the loss of stability with the generated kernels, against the ledger's CasADi run (its
+    # note: the bisection to +-0.001)
     a_gen = rocking.instability_amplitude(nominal(), tol=1e-3)
-    assert abs(a_gen - 0.1264) < 2e-3 and abs(a_gen - simulations.instability_amplitude()) < 2e-3
-    # the dependence on the choices: slower motor or longer reference period
-    sweep = simulations.fig8_sweep()
-    assert sweep[("tau2", 0.2)][0] is False and sweep[("half_period", 20.0)][0] is False
-    assert sweep[("half_period", 10.0)][0] is True and sweep[("tau2", 0.1)][0] is True
-    assert not any(v[1] for v in sweep.values())
-    slow = rocking.simulate_rocking(np.array([0.0999]), dict(nominal(), tau2=0.2), record=False)
-    assert not slow["stable"][0]
+    assert abs(a_gen - 0.1264) < 2e-3
+    assert "stability is lost at A = 0.126 m/s (bisection, +-0.001)" in \
+        ledger["paper:fig8-small"].note
+    # the dependence on the choices, on the generated kernels (the ledger's sweep runs the
+    # CasADi graph): a slower speed motor or a longer reference period fails at A = 0.0999,
+    # the next ones of the sweep hold, and A = 0.4 falls for each
+    for choice, half_period, small in (({"tau2": 0.2}, 5.0, False), ({}, 20.0, False),
+                                       ({}, 10.0, True), ({"tau2": 0.1}, 5.0, True)):
+        run = rocking.simulate_rocking(np.array([0.0999, 0.4]), dict(nominal(), **choice),
+                                       half_period=half_period, t_end=max(30.0, 3 * half_period),
+                                       record=False)
+        assert run["stable"].tolist() == [small, False], (choice, half_period)
     # the note names the two failing cases as separate one-at-a-time choices
     assert "half_period=20.0 and, separately, tau2=0.2" in ledger["paper:fig8-small"].note
     assert "mean(theta) = 0" in ledger["paper:fig8-large"].note             # stated as not held
@@ -479,11 +491,10 @@ def test_sec5_stability(ledger):
         assert rocking.sec5_margin(0.98 * b_g_k, q) > 0 > rocking.sec5_margin(1.02 * b_g_k, q)
 
 
-def test_generated_ledger_matches():
+def test_generated_ledger_matches(ledger):
     path = ROOT / "generated" / "claims.json"
     rows = [c for c in json.loads(path.read_text())["claims"] if c["id"].startswith("paper:")]
-    ours = {c.id: c.verdict for c in paper.claims()}
-    assert {c["id"]: c["verdict"] for c in rows} == ours
+    assert rows == json.loads(json.dumps([c.as_json() for c in ledger.values()]))
 
 
 def test_transcription_is_as_printed():

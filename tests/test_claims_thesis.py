@@ -75,7 +75,13 @@ pytestmark = pytest.mark.xdist_group("derivation")
 
 @pytest.fixture(scope="module")
 def ledger(linearized):
-    return {c.id: c for c in thesis.claims()}
+    """The thesis's rows: from the expression cache when it holds the ledger under the current
+    derivation key (make test derives it first, as make derive does), else computed here."""
+    from derive import codegen
+    rows = codegen.cached_claims()
+    if rows is None:
+        return {c.id: c for c in thesis.claims()}
+    return {c.id: c for c in rows if c.id.startswith("thesis:")}
 
 
 def verdict_of(ledger, id_):
