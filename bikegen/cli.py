@@ -496,6 +496,44 @@ def cmd_simulate(args):
     run(args)
 
 
+def cmd_optimize(args):
+    """The published lane change (Stienstra, Brockie & Moore 2023) as an optimal control problem
+    of the nonlinear Whipple bicycle: solve, report, write JSON and a figure."""
+    try:
+        from . import optimal
+        optimal._casadi()
+    except ImportError:
+        raise UserError("optimize needs CasADi: pip install 'bikegen[optimal]' from a "
+                        "checkout (or: pip install casadi)") from None
+    _check_output(args.json, "--json")
+    _check_output(args.plot, "--plot")
+    if args.plot:
+        _figures(args)
+    d = optimal.LANE_CHANGE
+    opts = {k: getattr(args, k) for k in ("nodes", "duration", "offset", "length", "straight",
+                                          "weight")}
+    for k in ("nodes", "duration", "length"):       # the others: the problem's own checks
+        if opts[k] is not None and not opts[k] > 0:
+            raise UserError(f"--{k} must be positive, got {number(opts[k])}")
+    if args.method not in optimal.METHODS:
+        raise UserError(f"--method: expected one of {', '.join(optimal.METHODS)}, got "
+                        f"{args.method!r}")
+    p = _bike(args.bike, args)
+    r = optimal.lane_change(p, method=args.method, verbose=args.verbose, **opts)
+    what = "solved" if r.success else "not solved"
+    print(f"lane change {what} ({r.status}, {r.iterations} IPOPT iterations): cost "
+          f"{r.cost:.6g}, tracking {r.tracking_cost:.6g} m^2 s, input {r.input_cost:.6g} "
+          f"N^2 m^2 s, mean tracking error {1e3 * r.mean_tracking_error:.3g} mm; build "
+          f"{r.build_seconds:.2f} s, solve {r.solve_seconds:.2f} s")
+    if args.json:
+        data = dict(r.to_dict(), bike=args.bike, rider=args.rider,
+                    lane={k: (d[k] if v is None else v) for k, v in opts.items()})
+        _write(args.json, "--json", lambda path: pathlib.Path(path).write_text(
+            json.dumps(data, default=float) + "\n"))
+    if args.plot:
+        _write(args.plot, "--plot", lambda path: optimal.lane_change_figure(r, path))
+
+
 def _claims_path():
     from bikegen import generated
     return pathlib.Path(generated.__file__).resolve().parent / "claims.json"
@@ -646,6 +684,39 @@ def build_parser():
     s.add_argument("--csv", metavar="FILE", help="write the trajectory to FILE as CSV, up to a "
                    "fall (default: none)")
     s.set_defaults(func=cmd_simulate)
+
+    s = sub.add_parser("optimize", help="optimal control: the published lane change of the "
+                       "nonlinear Whipple bicycle (needs CasADi)")
+    s.add_argument("problem", choices=("lane-change",),
+                   help="lane-change: Stienstra, Brockie & Moore (2023), Sec. Tracking Problem")
+    from .optimal import LANE_CHANGE as lane, METHODS as collocation  # no CasADi at import
+    s.add_argument("--bike", default="browser", help="bicycle: a name from `bikegen bikes` or a "
+                   "BicycleParameters-style parameter file (default: browser, the paper's #1)")
+    s.add_argument("--rider", metavar="NAME_OR_FILE",
+                   help="a rider fixed to the rear frame (a shipped rider or a rider file; "
+                        "default: none)")
+    s.add_argument("--nodes", type=int, metavar="N",
+                   help=f"collocation nodes (default: {lane['nodes']})")
+    s.add_argument("--duration", type=_finite, metavar="S",
+                   help=f"duration, s (default: {lane['duration']:g})")
+    s.add_argument("--offset", type=_finite, metavar="M",
+                   help=f"lateral offset X2 of the lane change, m (default: {lane['offset']:g})")
+    s.add_argument("--length", type=_finite, metavar="M",
+                   help=f"length X1 of the course, m (default: {lane['length']:g})")
+    s.add_argument("--straight", type=_finite, metavar="M",
+                   help=f"straight run Xs before and after the change, m (default: "
+                        f"{lane['straight']:g})")
+    s.add_argument("--weight", type=_finite, metavar="W",
+                   help=f"weight w of the input cost (default: {lane['weight']:g})")
+    s.add_argument("--method", default=collocation[0], metavar="NAME",
+                   help="collocation: " + ", ".join(collocation) + f" (default: "
+                        f"{collocation[0]})")
+    s.add_argument("--verbose", action="store_true", help="show IPOPT's progress (default: "
+                   "quiet)")
+    s.add_argument("--json", metavar="FILE", help="write the result and trajectory as JSON "
+                   "(default: none)")
+    s.add_argument("--plot", metavar="FILE", help="write the figure to FILE (default: none)")
+    s.set_defaults(func=cmd_optimize)
 
     s = sub.add_parser("claims", help="summary of the claims ledger")
     s.add_argument("--verdict", choices=verdict_words(), metavar="WORD",

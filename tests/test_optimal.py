@@ -4,6 +4,7 @@ nonlinear kernels, not the optimizer's), the compiled kernels against CasADi's A
 serialized residual, bad problems and failed solves. The full-size reproduction of the paper's
 table is marked slow (about a minute each here)."""
 
+import importlib.util
 import json
 import math
 
@@ -285,3 +286,55 @@ def test_paper_table_rows(name):
     got = (r.cost, r.tracking_cost, r.input_cost, r.mean_tracking_error)
     for value, ref, what in zip(got, PAPER[name], ("cost", "tracking", "input", "error")):
         assert value == pytest.approx(ref, rel=1e-2), (name, what, value, ref)
+
+
+def test_optimize_command_reports_what_the_python_api_solves(browser, tmp_path, capsys):
+    """`bikegen optimize lane-change` on the coarse problem: exit 0, the JSON's figures and
+    trajectory equal lane_change()'s (same problem, same IPOPT run: exactly), the printed line
+    names the status and iterations, the figure is written."""
+    from bikegen import cli
+    out, fig = tmp_path / "lane.json", tmp_path / "lane.png"
+    argv = ["optimize", "lane-change", "--bike", "browser", "--nodes", "40", "--duration", "2",
+            "--length", "8", "--straight", "2.5", "--json", str(out)]
+    if importlib.util.find_spec("matplotlib"):
+        argv += ["--plot", str(fig)]
+    rc = cli.main(argv)
+    text = capsys.readouterr().out
+    assert rc == 0
+    want = optimal.lane_change(browser, nodes=40, duration=2.0, length=8.0, straight=2.5)
+    got = json.loads(out.read_text())
+    for k in ("cost", "tracking_cost", "input_cost", "mean_tracking_error", "iterations"):
+        assert got[k] == getattr(want, k), k
+    assert got["trajectory"]["q"] == want.solution.q.tolist()
+    assert got["lane"]["nodes"] == 40 and got["lane"]["offset"] == optimal.LANE_CHANGE["offset"]
+    assert f"{want.iterations} IPOPT iterations" in text and want.status in text
+    if importlib.util.find_spec("matplotlib"):
+        assert fig.stat().st_size > 10000
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--nodes", "0"], ["--nodes must be positive"]),
+    (["--duration", "-1"], ["--duration must be positive"]),
+    (["--method", "euler"], ["--method: expected one of", "backward_euler"]),
+    (["--bike", "nosuchbike"], ["--bike nosuchbike"]),
+    (["--json", "/nonexistent/x.json"], ["--json /nonexistent/x.json"]),
+    (["--length", "8", "--straight", "5"], ["straight"]),
+])
+def test_optimize_command_mistakes_are_one_line(capsys, args, words):
+    from bikegen import cli
+    rc = cli.main(["optimize", "lane-change", *args])
+    err = capsys.readouterr().err
+    assert rc == 2 and len(err.strip().splitlines()) == 1 and "Traceback" not in err, err
+    for w in words:
+        assert w in err, (w, err)
+
+
+def test_optimize_command_without_casadi_says_how_to_install(capsys, monkeypatch):
+    from bikegen import cli
+
+    def missing():
+        raise ImportError("no casadi")
+    monkeypatch.setattr(optimal, "_casadi", missing)
+    rc = cli.main(["optimize", "lane-change"])
+    err = capsys.readouterr().err
+    assert rc == 2 and "pip install 'bikegen[optimal]'" in err and len(err.strip().splitlines()) == 1
