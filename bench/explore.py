@@ -204,7 +204,7 @@ def _concurrent(table, group, addr, base, speeds, whipple, modes, label, scope, 
                     dt, status, data = c.post(path, body)
                     ok = status == 200
                     if ok and path == "/api/eig":
-                        want = modes.track(whipple.eigenvalues(p, speeds))
+                        want = whipple.modes(p, speeds)[0]     # the columns served
                         ok = np.array_equal(_decode(data["re"]) + 1j * _decode(data["im"]), want)
                     with lock:
                         latencies.append(dt)
@@ -234,12 +234,14 @@ def _concurrent(table, group, addr, base, speeds, whipple, modes, label, scope, 
         solver.join()
     total = clients * moves * scope
     table.add(group, f"{clients} concurrent clients moving a slider: {label}", "per request",
-              _stats(latencies), 1, ref=0, goal=("max-time", 1.0))
+              _stats(latencies), 1, ref=0,
+              goal=("max-time", 1.0, len(wrong) + total - len(latencies)))
     table.note(f"explorer, {clients} clients x {moves} slider moves redrawing {label}: {total} "
                f"requests in {wall:.2f} s; answered {len(latencies)}, wrong or refused "
                f"{len(wrong)}, failed {len(failures)}"
                + (f" ({failures[0]})" if failures else "")
-               + "; eigenvalue answers checked equal to whipple.eigenvalues bit for bit"
+               + "; eigenvalue answers checked equal to whipple.modes (the eigenvalues in the "
+                 "columns of the named modes) bit for bit"
                + ("" if solving is None else
                   f"; meanwhile {len(solves)} lane changes answered (each "
                   f"{min(s[0] for s in solves):.2f}-{max(s[0] for s in solves):.2f} s, "

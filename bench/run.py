@@ -106,9 +106,14 @@ def _goal_text(goal, ratio, median, worst=None):
     if goal is None:
         return ""
     kind, value = goal[:2]
-    if kind == "max-time":            # judged on the slowest of the measurements
-        return f"all < {fmt(value)}: " + ("met" if worst is not None and worst < value
-                                           else "MISSED")
+    if kind == "max-time":            # judged on the slowest of the measurements, and on
+        bad = goal[2] if len(goal) > 2 else None     # how many answers were wrong, when given
+        if bad is None:
+            return f"all < {fmt(value)}: " + ("met" if worst is not None and worst < value
+                                               else "MISSED")
+        ok = worst is not None and worst < value and bad == 0
+        return (f"all < {fmt(value)} and correct: " + ("met" if ok else "MISSED")
+                + (f" ({bad} wrong, refused or failed)" if bad else ""))
     if kind == "best-ratio":          # judged on a ratio the caller computed from best times
         best = goal[2]
         host = (f"; the host's own ceiling in this run {goal[3]:.2f}x"

@@ -170,6 +170,26 @@ static int bg_ode_first_step(int n, bg_ode_rhs f, void *ctx, const double *y, co
     return BG_STATUS_OK;
 }
 
+/* Stages first .. last-1 of an explicit Runge-Kutta step of size hs from y: stage s at
+   ys = y + hs sum_{m<s} a[s][m] k[m] (a row-major with row length stride), k[s] = f(ys); ys
+   holds the last stage's state on return. Status of f. */
+static int bg_ode_stages(int n, bg_ode_rhs f, void *ctx, const double *y, double hs,
+                         const double *a, int stride, int first, int last,
+                         double (*k)[BG_ODE_MAX_N], double *ys, int64_t *evaluations)
+{
+    int s, j, m, rc;
+    for (s = first; s < last; ++s) {
+        for (j = 0; j < n; ++j) {
+            double acc = 0.0;
+            for (m = 0; m < s; ++m) acc += a[s * stride + m] * k[m][j];
+            ys[j] = y[j] + hs * acc;
+        }
+        rc = bg_ode_eval(f, ctx, ys, k[s], evaluations);
+        if (rc != BG_STATUS_OK) return rc;
+    }
+    return BG_STATUS_OK;
+}
+
 /* The adaptive loop of both pairs (eight: Dormand-Prince 8(5,3), else 5(4)); see the header. */
 static int bg_ode_adaptive(int n, bg_ode_rhs f, bg_ode_output output, void *ctx,
                            const double *y0, int64_t nt, const double *t, double rtol,
@@ -179,7 +199,7 @@ static int bg_ode_adaptive(int n, bg_ode_rhs f, bg_ode_output output, void *ctx,
     double y[BG_ODE_MAX_N], k[16][BG_ODE_MAX_N], ys[BG_ODE_MAX_N], ynew[BG_ODE_MAX_N];
     double dense[7][BG_ODE_MAX_N], yo[BG_ODE_MAX_N];
     int64_t accepted = 0, rejected = 0, evaluations = 0, rows = 0, attempts = 0, i;
-    int rc, j, s, m, last_rejected = 0;
+    int rc, j, m, last_rejected = 0;
     const int fsal = eight ? 12 : 6;          /* the stage holding f at the new state */
     const double expo = eight ? 0.125 : 0.2, facmin = eight ? 0.333 : 0.2;
     const double facmax = eight ? 6.0 : 10.0;
@@ -225,15 +245,8 @@ static int bg_ode_adaptive(int n, bg_ode_rhs f, bg_ode_output output, void *ctx,
         }
         if (eight) {
             double e5 = 0.0, e3 = 0.0;
-            for (s = 1; s < 12; ++s) {
-                for (j = 0; j < n; ++j) {
-                    double acc = 0.0;
-                    for (m = 0; m < s; ++m) acc += bg_d8_a[s][m] * k[m][j];
-                    ys[j] = y[j] + hs * acc;
-                }
-                rc = bg_ode_eval(f, ctx, ys, k[s], &evaluations);
-                if (rc != BG_STATUS_OK) goto done;
-            }
+            rc = bg_ode_stages(n, f, ctx, y, hs, &bg_d8_a[0][0], 16, 1, 12, k, ys, &evaluations);
+            if (rc != BG_STATUS_OK) goto done;
             for (j = 0; j < n; ++j) {
                 double acc = 0.0, a5 = 0.0, a3 = 0.0, big, sc;
                 for (m = 0; m < 12; ++m) {
@@ -254,15 +267,8 @@ static int bg_ode_adaptive(int n, bg_ode_rhs f, bg_ode_output output, void *ctx,
             }
         } else {
             double err[BG_ODE_MAX_N];
-            for (s = 1; s < 7; ++s) {
-                for (j = 0; j < n; ++j) {
-                    double acc = 0.0;
-                    for (m = 0; m < s; ++m) acc += bg_dp_a[s][m] * k[m][j];
-                    ys[j] = y[j] + hs * acc;
-                }
-                rc = bg_ode_eval(f, ctx, ys, k[s], &evaluations);
-                if (rc != BG_STATUS_OK) goto done;
-            }
+            rc = bg_ode_stages(n, f, ctx, y, hs, &bg_dp_a[0][0], 6, 1, 7, k, ys, &evaluations);
+            if (rc != BG_STATUS_OK) goto done;
             /* the last stage is at the fifth-order solution (a_7j = b_j) */
             for (j = 0; j < n; ++j) ynew[j] = ys[j];
             for (j = 0; j < n; ++j) {
@@ -297,15 +303,9 @@ static int bg_ode_adaptive(int n, bg_ode_rhs f, bg_ode_output output, void *ctx,
                 dense[1][j] = hs * k[0][j] - dy;
             }
             if (eight) {
-                for (s = 13; s < 16; ++s) {
-                    for (j = 0; j < n; ++j) {
-                        double acc = 0.0;
-                        for (m = 0; m < s; ++m) acc += bg_d8_a[s][m] * k[m][j];
-                        ys[j] = y[j] + hs * acc;
-                    }
-                    rc = bg_ode_eval(f, ctx, ys, k[s], &evaluations);
-                    if (rc != BG_STATUS_OK) goto done;
-                }
+                rc = bg_ode_stages(n, f, ctx, y, hs, &bg_d8_a[0][0], 16, 13, 16, k, ys,
+                                   &evaluations);
+                if (rc != BG_STATUS_OK) goto done;
                 for (j = 0; j < n; ++j) {
                     int r;
                     dense[2][j] = 2.0 * dense[0][j] - hs * (k[12][j] + k[0][j]);

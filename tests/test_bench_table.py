@@ -54,3 +54,13 @@ def test_markdown_and_results_file(tmp_path, capsys):
     assert "- a note" in text and "- memory: fine" in text and "- today, a machine" in text
     assert [p.name for p in tmp_path.iterdir()] == ["results.md"]        # no temporary left
     assert "(a note)" in capsys.readouterr().out
+
+
+def test_a_latency_goal_with_answers_counted_needs_every_answer_right():
+    """("max-time", limit, n_bad): met only when the slowest is under the limit and no answer
+    was wrong, refused or missing."""
+    assert run._goal_text(("max-time", 1.0, 0), None, 0.1, 0.5) == "all < 1 s and correct: met"
+    text = run._goal_text(("max-time", 1.0, 3), None, 0.1, 0.5)
+    assert text.startswith("all < 1 s and correct: MISSED") and "3 wrong" in text
+    assert "MISSED" in run._goal_text(("max-time", 1.0, 0), None, 0.1, 1.5)
+    assert run._goal_text(("max-time", 1.0), None, 0.1, 0.5) == "all < 1 s: met"
