@@ -93,7 +93,7 @@ def _page_requests(p):
 
 
 def run(table, quick):
-    from bikegen import modes, whipple
+    from bikegen import whipple
     try:
         import starlette  # noqa: F401
         import uvicorn  # noqa: F401
@@ -102,12 +102,12 @@ def run(table, quick):
         return
     proc, addr = _start()
     try:
-        _run(table, quick, addr, whipple, modes)
+        _run(table, quick, addr, whipple)
     finally:
         _stop(proc)
 
 
-def _run(table, quick, addr, whipple, modes):
+def _run(table, quick, addr, whipple):
     group = "explorer (bikegen explore), real HTTP client on 127.0.0.1, server in its own process"
     base = whipple.benchmark_parameters()
     client = Client(addr)
@@ -146,7 +146,7 @@ def _run(table, quick, addr, whipple, modes):
     # 20 concurrent clients, each moving a slider: first redrawing the eigenvalue plot alone,
     # then sending every request of the page
     for label, scope in (("the eigenvalue plot", 1), ("the whole page (5 requests)", 5)):
-        _concurrent(table, group, addr, base, speeds, whipple, modes, label, scope, quick)
+        _concurrent(table, group, addr, base, speeds, whipple, label, scope, quick)
     try:
         import casadi  # noqa: F401
     except ImportError:
@@ -171,7 +171,7 @@ def _run(table, quick, addr, whipple, modes):
     table.add(group, "lane change (published problem, Browser), round trip", "per request",
               _stats(times), 1, ref=0)
     table.note(f"explorer, lane change: IPOPT iterations {min(iterations)}-{max(iterations)}")
-    _concurrent(table, group, addr, base, speeds, whipple, modes,
+    _concurrent(table, group, addr, base, speeds, whipple,
                 "the whole page (5 requests) while lane changes are solved", 5, quick,
                 solving=browser)
 
@@ -189,7 +189,7 @@ def _solver(addr, p, stop, out):
         c.close()
 
 
-def _concurrent(table, group, addr, base, speeds, whipple, modes, label, scope, quick,
+def _concurrent(table, group, addr, base, speeds, whipple, label, scope, quick,
                 solving=None):
     clients, moves = 20, (3 if quick else 10) if scope == 1 else (2 if quick else 5)
     latencies, wrong, failures = [], [], []

@@ -329,15 +329,9 @@ def _ref(t):
 def run(table, quick):
     from bikegen import whipple_nonlinear as wnl
     timeit = _timeit()
-    threads = os.environ.get("BIKEGEN_NUM_THREADS")
-    os.environ["BIKEGEN_NUM_THREADS"] = "1"
-    try:
+    from bench.run import one_thread
+    with one_thread():
         _run(table, quick, wnl, timeit)
-    finally:
-        if threads is None:
-            os.environ.pop("BIKEGEN_NUM_THREADS", None)
-        else:
-            os.environ["BIKEGEN_NUM_THREADS"] = threads
 
 
 def _run(table, quick, wnl, timeit):

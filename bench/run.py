@@ -9,6 +9,7 @@ a numpy Monte Carlo and the ``uncertainties`` package for the uncertainty propag
 """
 
 import argparse
+import contextlib
 import json
 import os
 import pathlib
@@ -26,6 +27,20 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests"))
 
 from bicycles import random_bicycle, stack  # noqa: E402
+
+
+@contextlib.contextmanager
+def one_thread():
+    """BIKEGEN_NUM_THREADS=1 inside the block, the caller's setting (or none) restored after."""
+    threads = os.environ.get("BIKEGEN_NUM_THREADS")
+    os.environ["BIKEGEN_NUM_THREADS"] = "1"
+    try:
+        yield
+    finally:
+        if threads is None:
+            os.environ.pop("BIKEGEN_NUM_THREADS", None)
+        else:
+            os.environ["BIKEGEN_NUM_THREADS"] = threads
 
 
 def timeit(fn, repeat=5, number=1):

@@ -564,15 +564,9 @@ def run(table, quick, figure_path=FIGURE):
     """The work-precision part of make bench (one thread); ``figure_path`` '' or None: no
     figure."""
     from bikegen import whipple_nonlinear as wnl
-    threads = os.environ.get("BIKEGEN_NUM_THREADS")
-    os.environ["BIKEGEN_NUM_THREADS"] = "1"
-    try:
+    from bench.run import one_thread
+    with one_thread():
         return _run(table, quick, wnl, figure_path)
-    finally:
-        if threads is None:
-            os.environ.pop("BIKEGEN_NUM_THREADS", None)
-        else:
-            os.environ["BIKEGEN_NUM_THREADS"] = threads
 
 
 def _run(table, quick, wnl, figure_path):

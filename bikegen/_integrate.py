@@ -87,6 +87,11 @@ _DP_D = (-12715105075.0 / 11282082432.0, 0.0, 87487479700.0 / 32700410799.0,
          -1453857185.0 / 822651844.0, 69997945.0 / 29380423.0)
 
 
+# DOP853's third-order error estimate: the weights B - BHH (the C loop forms each difference the
+# same way)
+_D8_E3 = tuple(b - bh for b, bh in zip(_d8.B, _d8.BHH))
+
+
 def _norm(e, y0, y1, rtol, atol):
     sc = atol + rtol * np.maximum(np.abs(y0), np.abs(y1))
     return math.sqrt(float(np.mean((e / sc) ** 2)))
@@ -188,8 +193,7 @@ def integrate(f, consistent, y0, t, method, rtol, atol, max_step, first_step, ma
             ynew = y + hs * _combine(_d8.B, k, 12)
             sc = atol + rtol * np.maximum(np.abs(y), np.abs(ynew))
             e5 = float(np.sum((_combine(_d8.E5, k, 12) / sc) ** 2))
-            e3w = [b - bh for b, bh in zip(_d8.B, _d8.BHH)]
-            e3 = float(np.sum((_combine(e3w, k, 12) / sc) ** 2))
+            e3 = float(np.sum((_combine(_D8_E3, k, 12) / sc) ** 2))
             en = 0.0 if (e5 == 0.0 and e3 == 0.0) else abs(hs) * e5 / math.sqrt((e5 + 0.01 * e3)
                                                                                   * y.size)
         else:

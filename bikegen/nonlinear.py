@@ -611,10 +611,15 @@ class NonlinearModel(_spec.ModelParameters):
     def fallen(self, q):
         """The cause of a fall ('roll' or 'steer', :data:`FALL_LIMITS`) at each configuration
         q (..., 8), '' where upright: an array of str of shape (...)."""
-        q = np.asarray(q, dtype=float)
-        roll = np.abs(q[..., self.roll]) > FALL_LIMITS["roll"]
-        steer = np.abs(q[..., self.steer]) > FALL_LIMITS["steer"]
+        roll, steer = self._beyond_limits(q)
         return np.where(roll, "roll", np.where(steer, "steer", ""))
+
+    def _beyond_limits(self, q):
+        """(roll, steer): where |roll| and where |steer| exceed :data:`FALL_LIMITS`, boolean
+        arrays of shape (...) for configurations q (..., 8)."""
+        q = np.asarray(q, dtype=float)
+        return (np.abs(q[..., self.roll]) > FALL_LIMITS["roll"],
+                np.abs(q[..., self.steer]) > FALL_LIMITS["steer"])
 
     def _run(self, pt, q0, u_ind0, t, forcing, options, backend):
         """One integration (the checked arguments of :meth:`simulate`; ``forcing`` constant
@@ -666,8 +671,7 @@ class NonlinearModel(_spec.ModelParameters):
         """The first fall of an integration (``traj``, ``error`` from :meth:`_run` at the
         output times ``t``), located by bisection with ``run(times, q, u_ind)``; None when the
         bicycle did not fall. Errors after a fall do not matter (the motion ended there)."""
-        roll = np.abs(traj.q[:, self.roll]) > FALL_LIMITS["roll"]      # as fallen(), without
-        steer = np.abs(traj.q[:, self.steer]) > FALL_LIMITS["steer"]   # its string arrays
+        roll, steer = self._beyond_limits(traj.q)      # as fallen(), without its strings
         if roll.any() or steer.any():
             j = int(np.argmax(roll | steer))
             cause = "roll" if roll[j] else "steer"
@@ -783,7 +787,7 @@ class NonlinearModel(_spec.ModelParameters):
         for i in range(status.size):
             rows = int(stats[i, 3])
             failed = int(status[i]) in (self._contact, self._singular)
-            if not failed and not (self.fallen(q[i, :rows]) != "").any():
+            if not failed and not any(m.any() for m in self._beyond_limits(q[i, :rows])):
                 continue
             pi = pt[i if pt.shape[0] > 1 else 0][None, :]
             ti = tq[i if tq.shape[0] > 1 else 0]

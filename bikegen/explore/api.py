@@ -269,9 +269,7 @@ def upload(name, text, filename="upload"):
     disk) read as model ``name``'s parameters, with slider ranges; the API's message on
     failure (naming the file and line)."""
     m = _linear(name)
-    if len(text.encode("utf-8")) > LIMITS["upload_bytes"]:
-        raise RequestError(f"upload: larger than {LIMITS['upload_bytes']} bytes")
-    source = _source(filename)
+    source = _upload_source(text, filename)
     try:
         values = m.parse_parameters(text, source)
     except ValueError as exc:
@@ -308,9 +306,7 @@ def rider_upload(text, filename="upload"):
     """A BicycleParameters rider file's text (``<Rider><Bicycle>Benchmark.txt``; in memory,
     never written to disk) read as ``bikegen.riders.parse`` reads it: {"name", "parameters"};
     the riders module's message on failure (naming the file and line; field 'rider')."""
-    if len(text.encode("utf-8")) > LIMITS["upload_bytes"]:
-        raise RequestError(f"upload: larger than {LIMITS['upload_bytes']} bytes")
-    source = _source(filename)
+    source = _upload_source(text, filename)
     try:
         values = _riders.parse(text, source)
     except ValueError as exc:
@@ -321,6 +317,13 @@ def rider_upload(text, filename="upload"):
 def _source(filename):
     """An uploaded file's name as its messages give it (printable, at most 100 characters)."""
     return re.sub(r"[^\w.\- ]", "_", str(filename))[:100] or "upload"
+
+
+def _upload_source(text, filename):
+    """The name an uploaded file's messages give (:func:`_source`), after the size limit."""
+    if len(text.encode("utf-8")) > LIMITS["upload_bytes"]:
+        raise RequestError(f"upload: larger than {LIMITS['upload_bytes']} bytes")
+    return _source(filename)
 
 
 def _rider_of(name, req):

@@ -159,13 +159,18 @@ async def bike(request):
                                                     q.get("name", "benchmark")))
 
 
+async def _uploaded_text(request):
+    """The body of an upload request as text (at most LIMITS["upload_bytes"], UTF-8)."""
+    raw = await _body(request, api.LIMITS["upload_bytes"])
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError:
+        raise api.RequestError("upload: not a UTF-8 text file") from None
+
+
 async def upload(request):
     async def work():
-        raw = await _body(request, api.LIMITS["upload_bytes"])
-        try:
-            text = raw.decode("utf-8")
-        except UnicodeDecodeError:
-            raise api.RequestError("upload: not a UTF-8 text file") from None
+        text = await _uploaded_text(request)
         q = request.query_params
         return await run_in_threadpool(api.upload, q.get("model", "whipple"), text,
                                        q.get("filename", "upload"))
@@ -180,11 +185,7 @@ async def rider(request):
 
 async def rider_upload(request):
     async def work():
-        raw = await _body(request, api.LIMITS["upload_bytes"])
-        try:
-            text = raw.decode("utf-8")
-        except UnicodeDecodeError:
-            raise api.RequestError("upload: not a UTF-8 text file") from None
+        text = await _uploaded_text(request)
         return await run_in_threadpool(api.rider_upload, text,
                                        request.query_params.get("filename", "upload"))
     return await _guarded(work)
